@@ -54,15 +54,6 @@ class _Model:
     wheelbase: float | None  # None for a single-input car
 
 
-def _quarter_car_output_matrices(car: QuarterCar):
-    """``S0, S1, S2, D`` of the quarter-car outputs (see ``QUARTER_CAR_OUTPUTS``)."""
-    S0 = np.array([[1.0, 0.0], [0.0, 0.0], [1.0, -1.0], [0.0, -car.kt]])
-    S1 = np.zeros((4, 2))
-    S2 = np.array([[0.0, 0.0], [1.0, 0.0], [0.0, 0.0], [0.0, 0.0]])
-    D = np.array([[0.0], [0.0], [0.0], [car.kt]])
-    return S0, S1, S2, D
-
-
 def _model(car, designs) -> _Model:
     """Gather the matrices of ``car`` (a QuarterCar or a HalfCar), for ``designs`` if given."""
     if isinstance(car, QuarterCar):
@@ -72,7 +63,7 @@ def _model(car, designs) -> _Model:
                 "car.replace(...) per design"
             )
         M, C, K, F = car.matrices()
-        S0, S1, S2, D = _quarter_car_output_matrices(car)
+        S0, S1, S2, D = car.output_matrices()
         return _Model(M, C[None], K[None], F, S0, S1, S2, D, QUARTER_CAR_OUTPUTS, None)
     if not isinstance(car, HalfCar):
         raise ValueError(f"car must be a QuarterCar or a HalfCar, got {type(car).__name__}")

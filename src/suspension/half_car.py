@@ -265,6 +265,18 @@ class HalfCar:
         M, C, K, F = self.design_matrices(self.design[None, :])
         return M, C[0], K[0], F
 
+    coordinates = ("zs", "theta", "z1", "z2")
+    """Names of the coordinates ``z`` (bounce m, pitch rad, front and rear wheel m)."""
+    inputs = ("q1", "q2")
+    """Names of the road inputs under the front and the rear tyre (m)."""
+    outputs = HALF_CAR_OUTPUTS
+    """Names of the outputs, in the row order of :meth:`output_matrices`."""
+
+    @property
+    def input_offsets(self) -> tuple[float, float]:
+        """Where each road input acts, m behind the front axle: ``(0, a + b)``."""
+        return (0.0, self.wheelbase)
+
     def output_matrices(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         """Outputs as ``y = S0 z + S1 z' + S2 z'' + D q``, rows in ``HALF_CAR_OUTPUTS`` order.
 

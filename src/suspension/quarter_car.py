@@ -89,6 +89,31 @@ class QuarterCar:
         F = np.array([[0.0], [self.kt]])
         return M, C, K, F
 
+    coordinates = ("zs", "zu")
+    """Names of the coordinates ``z`` (body and wheel displacement, m)."""
+    inputs = ("q",)
+    """Name of the road input (m)."""
+    outputs = QUARTER_CAR_OUTPUTS
+    """Names of the outputs, in the row order of :meth:`output_matrices`."""
+    input_offsets = (0.0,)
+    """Where the road input acts, m behind the front axle (one wheel: 0)."""
+
+    def output_matrices(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """Outputs as ``y = S0 z + S1 z' + S2 z'' + D q``, rows in ``QUARTER_CAR_OUTPUTS`` order.
+
+        Returns
+        -------
+        S0, S1, S2 : ndarray, shape (4, 2)
+            Weights of the displacements, velocities and accelerations of ``(zs, zu)``.
+        D : ndarray, shape (4, 1)
+            Direct weight of the road height ``q`` (N/m in the tyre-force row).
+        """
+        S0 = np.array([[1.0, 0.0], [0.0, 0.0], [1.0, -1.0], [0.0, -self.kt]])
+        S1 = np.zeros((4, 2))
+        S2 = np.array([[0.0, 0.0], [1.0, 0.0], [0.0, 0.0], [0.0, 0.0]])
+        D = np.array([[0.0], [0.0], [0.0], [self.kt]])
+        return S0, S1, S2, D
+
     def state_space(self) -> StateSpace:
         """First-order model with state ``(zs, zu, zs', zu')`` and input ``q`` (m).
 
