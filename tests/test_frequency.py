@@ -42,11 +42,11 @@ def test_batched_response_equals_state_space_response(car):
     H = batched_frequency_response(car, f, velocity=SPEED)
     assert tuple(H) == HALF_CAR_OUTPUTS
     for name in HALF_CAR_OUTPUTS:
-        reference = car.frequency_response(f, SPEED, name)
+        reference = car.frequency_response(f, velocity=SPEED, output=name)
         scale = np.max(np.abs(reference))
         np.testing.assert_allclose(H[name], reference, rtol=0, atol=1e-12 * scale)
     no_delay = batched_frequency_response(car, f, velocity=SPEED, wheelbase_delay=False)
-    in_phase = car.frequency_response(f, None, "pitch")
+    in_phase = car.frequency_response(f, velocity=None, output="pitch")
     np.testing.assert_allclose(no_delay["pitch"], in_phase, atol=1e-15)
 
 
@@ -56,7 +56,7 @@ def test_batched_response_of_the_quarter_car():
     H = batched_frequency_response(car, f)
     assert tuple(H) == QUARTER_CAR_OUTPUTS
     for name in QUARTER_CAR_OUTPUTS:
-        reference = car.frequency_response(f, name)
+        reference = car.frequency_response(f, output=name)
         np.testing.assert_allclose(H[name], reference, atol=1e-12 * np.max(np.abs(reference)))
 
 
@@ -67,7 +67,7 @@ def test_batched_response_of_designs_has_one_row_per_design():
     H = batched_frequency_response(car, f, SPEED, designs=designs, outputs=["travel_rear"])
     assert list(H) == ["travel_rear"] and H["travel_rear"].shape == (5, 30)
     variant = car.replace(**dict(zip(DESIGN_PARAMETERS, designs[3])))
-    expected = variant.frequency_response(f, SPEED, "travel_rear")
+    expected = variant.frequency_response(f, velocity=SPEED, output="travel_rear")
     np.testing.assert_allclose(H["travel_rear"][3], expected)
 
 
@@ -130,7 +130,7 @@ def test_single_harmonic_rms_is_amplitude_times_gain_over_sqrt2():
     car = HalfCar()
     road = HarmonicRoad([0.06], [0.01], [1.0])
     rms = rms_response(car, road, SPEED)
-    gain = abs(car.frequency_response([0.06 * SPEED], SPEED, "body_acceleration")[0])
+    gain = abs(car.frequency_response([0.06 * SPEED], velocity=SPEED, output="body_acceleration")[0])
     assert rms["body_acceleration"] == pytest.approx(0.01 * gain / math.sqrt(2), rel=1e-12)
 
 
@@ -261,9 +261,15 @@ def test_bad_designs(designs, message):
         rms_response(HalfCar(), PERIODIC_ROAD, SPEED, designs=designs)
 
 
-def test_designs_need_a_half_car():
-    with pytest.raises(ValueError, match="only apply to a HalfCar"):
+def test_designs_are_rows_of_the_cars_own_parameters():
+    with pytest.raises(ValueError, match=r"designs must be an \(N, 2\) array of \(ks, cs\) rows"):
         rms_response(QuarterCar(), PERIODIC_ROAD, SPEED, designs=designs_sample(2))
+    designs = [[20_000.0, 900.0], [30_000.0, 2500.0]]
+    batched = rms_response(QuarterCar(), PERIODIC_ROAD, SPEED, designs=designs)
+    for row, (ks, cs) in enumerate(designs):
+        single = rms_response(QuarterCar(ks=ks, cs=cs), PERIODIC_ROAD, SPEED)
+        for name, value in single.items():
+            assert batched[name][row] == pytest.approx(value, rel=1e-12)
 
 
 # --------------------------------------------------------------------------- options
@@ -302,9 +308,9 @@ def test_outputs_subset_and_unknown_names():
     assert rms_response(HalfCar(), PERIODIC_ROAD, SPEED, outputs="pitch").keys() == {"pitch"}
     with pytest.raises(ValueError, match="outputs must be chosen from"):
         rms_response(HalfCar(), PERIODIC_ROAD, SPEED, outputs=["travel"])
-    with pytest.raises(ValueError, match="car must be a QuarterCar or a HalfCar"):
+    with pytest.raises(ValueError, match="car must be a vehicle model"):
         rms_response("car", PERIODIC_ROAD, SPEED)
-    with pytest.raises(ValueError, match="road must be"):
+    with pytest.raises(ValueError, match=r"road must provide complex_amplitudes\(\)"):
         rms_response(HalfCar(), [1.0, 2.0], SPEED)
 
 

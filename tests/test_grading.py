@@ -74,7 +74,7 @@ def test_transmissibility_mistakes():
         return float(car.transmissibility(f / (2 * np.pi)))
 
     def complex_answer(car, f):
-        return complex(car.frequency_response(f, "body_displacement"))
+        return complex(car.frequency_response(f, output="body_displacement"))
 
     with pytest.raises(AssertionError, match="given in Hz"):
         check("quarter_car.transmissibility", in_rad_per_s)

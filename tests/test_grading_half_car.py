@@ -139,8 +139,8 @@ def test_wheelbase_filter_reference_is_where_a_symmetric_car_feels_nothing():
         a, b, velocity, _ = case.args
         half = (a + b) / 2
         symmetric = HalfCar(a=half, b=half, k3=20_000.0, k4=20_000.0, c1=1500.0, c2=1500.0)
-        response = symmetric.frequency_response(case.expected, velocity, output="body_acceleration")
-        nearby = symmetric.frequency_response(case.expected + 0.5, velocity, output="body_acceleration")
+        response = symmetric.frequency_response(case.expected, velocity=velocity, output="body_acceleration")
+        nearby = symmetric.frequency_response(case.expected + 0.5, velocity=velocity, output="body_acceleration")
         assert np.all(np.abs(response) < 1e-9 * np.abs(nearby))
 
 

@@ -9,7 +9,8 @@ import numpy as np
 import pytest
 import scipy.linalg
 
-from suspension.half_car import DESIGN_PARAMETERS, HALF_CAR_OUTPUTS, HalfCar, check_designs
+from suspension.half_car import DESIGN_PARAMETERS, HALF_CAR_OUTPUTS, HalfCar
+from suspension.vehicle import check_designs
 from suspension.quarter_car import QuarterCar
 
 RIGID_TYRE = 1e12  # N/m: wheels that follow the road exactly
@@ -189,8 +190,8 @@ def test_acceleration_is_minus_omega_squared_displacement():
         ("pitch", "pitch_acceleration"),
     ):
         np.testing.assert_allclose(
-            car.frequency_response(f, 20.0, acceleration),
-            -omega2 * car.frequency_response(f, 20.0, displacement),
+            car.frequency_response(f, velocity=20.0, output=acceleration),
+            -omega2 * car.frequency_response(f, velocity=20.0, output=displacement),
             rtol=1e-10,
         )
 
@@ -201,26 +202,26 @@ def test_wheelbase_delay():
     H = car.frequency_response_matrix(f)[:, HALF_CAR_OUTPUTS.index("pitch"), :]
     v = 15.0
     tau = (car.a + car.b) / v
-    delayed = car.frequency_response(f, v, "pitch")
+    delayed = car.frequency_response(f, velocity=v, output="pitch")
     np.testing.assert_allclose(delayed, H[:, 0] + H[:, 1] * np.exp(-2j * np.pi * f * tau))
     in_phase = H[:, 0] + H[:, 1]
-    no_delay = car.frequency_response(f, v, "pitch", wheelbase_delay=False)
+    no_delay = car.frequency_response(f, velocity=v, output="pitch", wheelbase_delay=False)
     np.testing.assert_allclose(no_delay, in_phase)
-    np.testing.assert_allclose(car.frequency_response(f, None, "pitch"), in_phase)
-    np.testing.assert_allclose(car.frequency_response(f, math.inf, "pitch"), in_phase)
+    np.testing.assert_allclose(car.frequency_response(f, velocity=None, output="pitch"), in_phase)
+    np.testing.assert_allclose(car.frequency_response(f, velocity=math.inf, output="pitch"), in_phase)
     # A delay of exactly one period is no delay at all.
     f1 = np.array([1.0 / tau, 2.0 / tau])
     np.testing.assert_allclose(
-        car.frequency_response(f1, v, "pitch"),
-        car.frequency_response(f1, None, "pitch"),
+        car.frequency_response(f1, velocity=v, output="pitch"),
+        car.frequency_response(f1, velocity=None, output="pitch"),
         rtol=1e-9,
     )
     assert car.rear_delay(v) == pytest.approx(tau)
-    assert car.frequency_response(np.ones((2, 3)), v).shape == (2, 3)
+    assert car.frequency_response(np.ones((2, 3)), velocity=v).shape == (2, 3)
     with pytest.raises(ValueError, match="output must be one of"):
-        car.frequency_response(f, v, "travel")
-    with pytest.raises(ValueError, match="pass it by keyword"):
-        car.frequency_response(f, "pitch")
+        car.frequency_response(f, velocity=v, output="travel")
+    with pytest.raises(TypeError, match="positional argument"):
+        car.frequency_response(f, v, "pitch")  # velocity and output are keyword-only
 
 
 # --------------------------------------------------------------------------- decoupled axles
@@ -247,11 +248,11 @@ def test_decoupled_axle_responses_equal_quarter_car_responses():
     f = np.linspace(0.1, 30.0, 300)
     H = car.frequency_response_matrix(f)
     out = {name: H[:, i, :] for i, name in enumerate(HALF_CAR_OUTPUTS)}
-    np.testing.assert_allclose(out["travel_front"][:, 0], front.frequency_response(f, "travel"))
-    np.testing.assert_allclose(out["travel_rear"][:, 1], rear.frequency_response(f, "travel"))
+    np.testing.assert_allclose(out["travel_front"][:, 0], front.frequency_response(f, output="travel"))
+    np.testing.assert_allclose(out["travel_rear"][:, 1], rear.frequency_response(f, output="travel"))
     np.testing.assert_allclose(out["travel_front"][:, 1], 0.0, atol=1e-12)
-    tire_front = front.frequency_response(f, "tire_force")
-    tire_rear = rear.frequency_response(f, "tire_force")
+    tire_front = front.frequency_response(f, output="tire_force")
+    tire_rear = rear.frequency_response(f, output="tire_force")
     np.testing.assert_allclose(out["tire_force_front"][:, 0], tire_front)
     np.testing.assert_allclose(out["tire_force_rear"][:, 1], tire_rear)
     np.testing.assert_allclose(out["tire_force_rear"][:, 0], 0.0, atol=1e-6)
@@ -259,12 +260,12 @@ def test_decoupled_axle_responses_equal_quarter_car_responses():
     lever = car.a + car.b
     np.testing.assert_allclose(
         out["body_acceleration"][:, 0] * lever,
-        car.b * front.frequency_response(f, "body_acceleration"),
+        car.b * front.frequency_response(f, output="body_acceleration"),
         rtol=1e-9,
     )
     np.testing.assert_allclose(
         out["body_acceleration"][:, 1] * lever,
-        car.a * rear.frequency_response(f, "body_acceleration"),
+        car.a * rear.frequency_response(f, output="body_acceleration"),
         rtol=1e-9,
     )
 
@@ -283,13 +284,14 @@ def test_equivalent_quarter_cars_of_the_default_car():
 def test_design_matrices_equal_matrices_of_each_design():
     car = HalfCar()
     designs = np.array([[20_000.0, 25_000.0, 1000.0, 0.0], [15_000.0, 30_000.0, 2500.0, 1800.0]])
-    M, C, K, F = car.design_matrices(designs)
+    vehicle = car.vehicle(designs)
+    M, C, K, F = vehicle.M, vehicle.C, vehicle.K, vehicle.F
     assert C.shape == K.shape == (2, 4, 4)
     for row, design in enumerate(designs):
-        variant = car.replace(**dict(zip(DESIGN_PARAMETERS, design)))
+        variant = car.with_design(design)
         M1, C1, K1, F1 = variant.matrices()
-        np.testing.assert_array_equal(M, M1)
-        np.testing.assert_array_equal(F, F1)
+        np.testing.assert_array_equal(M[row], M1)
+        np.testing.assert_array_equal(F[row], F1)
         np.testing.assert_allclose(C[row], C1, rtol=1e-15)
         np.testing.assert_allclose(K[row], K1, rtol=1e-15)
     np.testing.assert_array_equal(car.design, [18_000.0, 22_000.0, 1600.0, 1500.0])
@@ -312,7 +314,7 @@ def test_design_matrices_equal_matrices_of_each_design():
 )
 def test_bad_designs(designs, message):
     with pytest.raises(ValueError, match=message):
-        check_designs(designs)
+        check_designs(HalfCar(), designs)
 
 
 # --------------------------------------------------------------------------- validation

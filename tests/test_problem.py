@@ -42,7 +42,7 @@ def test_weighted_acceleration_is_the_wk_weighted_sum_of_harmonics():
     F = objective_matrix(car.design[None, :], car, road, 20.0,
                          ("body_acceleration", "body_acceleration_wk"))
     f = np.array([0.05, 0.2]) * 20.0
-    H = car.frequency_response(f, 20.0, "body_acceleration")
+    H = car.frequency_response(f, velocity=20.0, output="body_acceleration")
     expected = math.sqrt(np.sum(np.abs(H * road.amplitudes * wk_magnitude(f)) ** 2) / 2)
     assert F[0, 1] == pytest.approx(expected, rel=1e-12)
 
@@ -80,12 +80,13 @@ def test_optimizing_tyre_stiffness_too():
     ("changes", "message"),
     [
         ({"objectives": ("comfort",)}, "objectives must be chosen from"),
-        ({"variables": ("k3", "c1")}, "variables must be"),
+        ({"variables": ("k3", "k9")}, "variables: 'k9' is not a parameter of HalfCar"),
+        ({"variables": ("k3", "k3")}, "variables must name distinct parameters"),
         ({"bounds": np.ones((3, 2))}, r"bounds must have shape \(4, 2\)"),
         ({"bounds": [[2e4, 1e4]] * 4}, "bounds of k3 must satisfy"),
         ({"velocity": -3.0}, "velocity must be positive"),
         ({"travel_limit": 0.0}, "travel_limit must be positive"),
-        ({"car": "sedan"}, "car must be a HalfCar"),
+        ({"car": "sedan"}, "car must be a vehicle model"),
     ],
 )
 def test_bad_problem_settings(changes, message):

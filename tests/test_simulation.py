@@ -212,9 +212,9 @@ def test_deterministic():
         ({"velocity": 0.0}, "velocity must be positive"),
         ({"velocity": None}, "velocity .* is needed"),
         ({"rtol": 0.0}, "rtol must be positive"),
-        ({"car": "car"}, "car must be a QuarterCar or a HalfCar"),
+        ({"car": "car"}, "car must be a vehicle model"),
         ({"road": 0.1}, "road must have an at_time"),
-        ({"car": QuarterCar(), "designs": DESIGNS}, "designs .* only apply to a HalfCar"),
+        ({"car": QuarterCar(), "designs": DESIGNS}, r"designs must be an \(N, 2\) array of \(ks"),
         ({"designs": [[1.0, 2.0]]}, r"designs must be an \(N, 4\) array"),
     ],
 )

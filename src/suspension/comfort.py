@@ -30,6 +30,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
+from collections.abc import Mapping
 from dataclasses import dataclass
 
 import numpy as np
@@ -48,6 +49,10 @@ __all__ = [
     "wk_filter",
     "weighted_rms",
     "comfort_class",
+    "max_dt",
+    "wk_outputs",
+    "check_weighting",
+    "gain_function",
 ]
 
 
@@ -161,6 +166,14 @@ def _prewarp(omega: float, dt: float) -> float:
     return 2.0 / dt * math.tan(omega * dt / 2.0)
 
 
+def max_dt(weighting: Weighting = WK) -> float:
+    """Largest sampling step (s, exclusive) for the digital filter: ``1 / (2 f4)``, 0.04 s for Wk.
+
+    Below it the Nyquist frequency is above ``f4`` (12.5 Hz for Wk), the a-v transition.
+    """
+    return 0.5 / weighting.f4
+
+
 def wk_sos(dt: float, weighting: Weighting = WK) -> np.ndarray:
     """Digital Wk filter for sampling step ``dt``, as second-order sections.
 
@@ -182,9 +195,9 @@ def wk_sos(dt: float, weighting: Weighting = WK) -> np.ndarray:
     """
     dt = check.positive("dt", dt, "s")
     nyquist = 0.5 / dt
-    if not nyquist > weighting.f4:
+    if not dt < max_dt(weighting):
         raise ValueError(
-            f"dt must be below {0.5 / weighting.f4!r} s, so that the Nyquist frequency is above "
+            f"dt must be below {max_dt(weighting)!r} s, so that the Nyquist frequency is above "
             f"f4 = {weighting.f4} Hz of the {weighting.name} weighting; got {dt!r}"
         )
     band_limit = weighting.f2 < nyquist
@@ -256,3 +269,73 @@ def comfort_class(a_w_rms: float) -> tuple[str, ...]:
     """
     value = check.non_negative("a_w_rms", a_w_rms, "m/s^2")
     return tuple(label for low, high, label in COMFORT_SCALE if low <= value < high)
+
+
+# ------------------------------------------------------------------ weightings as solver options
+
+WeightingOption = dict
+"""``{new_output: (base_output, weighting)}``: the ``weighting`` argument of the solvers.
+
+``weighting`` is a :class:`Weighting` (such as :data:`WK`: the frequency-domain solver uses its
+``|W(f)|``, the time-domain one its digital filter) or, for the frequency domain only, any
+function ``gain(f_hz)`` returning the (real or complex) gain of each harmonic."""
+
+
+def wk_outputs(comfort_outputs) -> dict[str, tuple[str, Weighting]]:
+    """The ISO 2631-1 Wk-weighted version ``name + "_wk"`` of each of ``comfort_outputs``.
+
+    ``wk_outputs(("body_acceleration",))`` is ``{"body_acceleration_wk": ("body_acceleration",
+    WK)}``, the weighting that gives the comfort objective of Florea & Cofaru's optimization.
+    """
+    return {f"{name}_wk": (name, WK) for name in comfort_outputs}
+
+
+def check_weighting(weighting, outputs, time_domain: bool = False) -> dict:
+    """Validate a ``weighting`` option against the names of a vehicle's ``outputs``.
+
+    Returns
+    -------
+    dict
+        ``{name: (base_output, weighting)}``, empty for ``None``.
+
+    Raises
+    ------
+    ValueError
+        If it is not such a mapping, a new name clashes with an output, a base output is
+        unknown, or (``time_domain``) a weighting is a bare gain function, which has no filter.
+    """
+    if weighting is None:
+        return {}
+    if not isinstance(weighting, Mapping):
+        raise ValueError(
+            "weighting must map a new output name to (base_output, weighting), the weighting "
+            f"a comfort.Weighting such as comfort.WK or a gain function of f in Hz; "
+            f"got {type(weighting).__name__}"
+        )
+    checked = {}
+    for name, entry in weighting.items():
+        if name in outputs:
+            raise ValueError(f"weighted output name {name!r} clashes with an output of the car")
+        if not (isinstance(entry, tuple) and len(entry) == 2
+                and (isinstance(entry[1], Weighting) or callable(entry[1]))):
+            raise ValueError(
+                f"weighting[{name!r}] must be a pair (base_output, gain function), got {entry!r}"
+            )
+        if entry[0] not in outputs:
+            raise ValueError(
+                f"weighting[{name!r}] base output must be one of {list(outputs)}, got {entry[0]!r}"
+            )
+        if time_domain and not isinstance(entry[1], Weighting):
+            raise ValueError(
+                f"weighting[{name!r}] must be a comfort.Weighting (such as comfort.WK) in the "
+                "time domain: a gain function of frequency has no digital filter"
+            )
+        checked[name] = entry
+    return checked
+
+
+def gain_function(weighting):
+    """``gain(f_hz)`` of a weighting option entry: ``|W(f)|`` of a :class:`Weighting`, or itself."""
+    if isinstance(weighting, Weighting):
+        return lambda frequencies_hz: wk_magnitude(frequencies_hz, weighting)
+    return weighting

@@ -5,10 +5,11 @@ a sum of harmonics at the temporal frequencies ``f_i = n_i v``. At each of them 
 ``z`` follow from one small complex linear system::
 
     (K - w^2 M + j w C) Z = F Q,      w = 2 pi f_i,
-    Q = (1, exp(-j w (a + b) / v))    (front and rear road height; just 1 for a quarter-car)
+    Q_k = exp(-j w offset_k / v)      (the road height under tyre k, offset_k metres behind the
+                                       front axle: (1, exp(-j w (a + b) / v)) for a half-car)
 
-and every output is a fixed combination ``Y = (S0 + j w S1 - w^2 S2) Z + D Q`` of them (see
-:meth:`HalfCar.output_matrices <suspension.half_car.HalfCar.output_matrices>`). With the complex
+and every output is a fixed combination ``Y = (S0 + j w S1 - w^2 S2) Z + D Q`` of them (the
+output map of the vehicle description, :class:`suspension.vehicle.LinearVehicle`). With the complex
 road amplitude ``a_i = A_i exp(j phi_i)`` the output is ``Re(Y_i a_i exp(j w t))`` and its RMS is
 
     rms = sqrt( sum_i |Y_i a_i|^2 / 2 ).
@@ -20,67 +21,33 @@ the systems for all designs and harmonics are solved together by array arithmeti
 
 from __future__ import annotations
 
-from collections.abc import Callable, Mapping
-from dataclasses import dataclass
+from collections.abc import Mapping
 
 import numpy as np
 
 from suspension import _validation as check
-from suspension.half_car import HALF_CAR_OUTPUTS, HalfCar
-from suspension.quarter_car import QUARTER_CAR_OUTPUTS, QuarterCar
+from suspension.comfort import check_weighting, gain_function
+from suspension.vehicle import LinearVehicle, as_vehicle
 
 # Number of (design, harmonic) systems solved at once: it bounds the memory (about 16 n^2
 # bytes per system) and keeps the working arrays in the processor cache.
 _MAX_SYSTEMS = 2**13
 
-Weighting = Mapping[str, tuple[str, Callable[[np.ndarray], np.ndarray]]]
-"""A frequency weighting: ``{new_name: (base_output, gain)}``; ``gain(f_hz)`` returns the gain of
-each harmonic (real or complex, dimensionless), e.g. an ISO 2631-1 ``|Wk(f)|``."""
-
-
-@dataclass(frozen=True)
-class _Model:
-    """What the frequency-domain solver needs of a car, for one or many designs."""
-
-    M: np.ndarray  # (n, n)
-    C: np.ndarray  # (N, n, n)
-    K: np.ndarray  # (N, n, n)
-    F: np.ndarray  # (n, m)
-    S0: np.ndarray  # (p, n)
-    S1: np.ndarray  # (p, n)
-    S2: np.ndarray  # (p, n)
-    D: np.ndarray  # (p, m)
-    outputs: tuple[str, ...]
-    wheelbase: float | None  # None for a single-input car
-
-
-def _model(car, designs) -> _Model:
-    """Gather the matrices of ``car`` (a QuarterCar or a HalfCar), for ``designs`` if given."""
-    if isinstance(car, QuarterCar):
-        if designs is not None:
-            raise ValueError(
-                "designs (rows of k3, k4, c1, c2) only apply to a HalfCar; for a QuarterCar use "
-                "car.replace(...) per design"
-            )
-        M, C, K, F = car.matrices()
-        S0, S1, S2, D = car.output_matrices()
-        return _Model(M, C[None], K[None], F, S0, S1, S2, D, QUARTER_CAR_OUTPUTS, None)
-    if not isinstance(car, HalfCar):
-        raise ValueError(f"car must be a QuarterCar or a HalfCar, got {type(car).__name__}")
-    chosen = car.design[None, :] if designs is None else designs
-    M, C, K, F = car.design_matrices(chosen)
-    S0, S1, S2, D = car.output_matrices()
-    return _Model(M, C, K, F, S0, S1, S2, D, HALF_CAR_OUTPUTS, car.a + car.b)
+Weighting = Mapping[str, tuple[str, object]]
+"""A frequency weighting: ``{new_name: (base_output, weighting)}``, the weighting a
+:class:`suspension.comfort.Weighting` (such as ``comfort.WK``, ISO 2631-1) or a function
+``gain(f_hz)`` returning the gain of each harmonic (real or complex, dimensionless)."""
 
 
 def _harmonics_of(road):
     """Distinct wavenumbers (cycles/m) and complex amplitudes (m) of a harmonic road."""
-    source = getattr(road, "harmonics", road)
-    if not hasattr(source, "complex_amplitudes"):
+    if not callable(getattr(road, "complex_amplitudes", None)):
         raise ValueError(
-            f"road must be a HarmonicRoad or a RandomRoad, got {type(road).__name__}"
+            "road must provide complex_amplitudes() -> (wavenumbers in cycles/m, complex "
+            "amplitudes in m), a sum of harmonics as HarmonicRoad and RandomRoad are, for the "
+            f"frequency-domain solution; got {type(road).__name__}"
         )
-    return source.complex_amplitudes()
+    return road.complex_amplitudes()
 
 
 def _elimination_order(pattern: np.ndarray) -> list[int]:
@@ -206,50 +173,54 @@ def _solve_with_pivoting(matrices: np.ndarray, rhs: np.ndarray) -> np.ndarray:
         return out
 
 
-def _rear_phasor(omega: np.ndarray, model: _Model, velocity, wheelbase_delay: bool):
-    """``Q`` per harmonic, shape (m, H): ``(1,)`` or ``(1, exp(-j w L / v))``."""
-    if model.wheelbase is None:
-        return np.ones((1, omega.size), dtype=complex)
-    if wheelbase_delay:
-        delay = model.wheelbase / velocity
-        return np.stack([np.ones(omega.size, dtype=complex), np.exp(-1j * omega * delay)])
-    return np.ones((2, omega.size), dtype=complex)
+def _input_phasors(omega: np.ndarray, delays: np.ndarray) -> np.ndarray:
+    """``Q`` per design, input and harmonic, shape (N or 1, m, H): ``exp(-j w delay)``.
+
+    ``delays`` (s), shape (N, m); an input with no delay gets exactly 1.
+    """
+    common = delays[:1] if np.all(delays == delays[:1]) else delays
+    Q = np.ones(common.shape + omega.shape, dtype=complex)
+    for design, inputs in zip(*np.nonzero(common)):
+        Q[design, inputs] = np.exp(-1j * omega * common[design, inputs])
+    return Q
 
 
-def _responses_chunk(model: _Model, omega: np.ndarray, Q: np.ndarray, rows) -> np.ndarray:
+def _responses_chunk(vehicle: LinearVehicle, omega: np.ndarray, Q: np.ndarray, rows):
     """Complex outputs ``rows`` for every design and harmonic, shape (len(rows), N, H)."""
-    n = model.M.shape[0]
-    N = model.K.shape[0]
+    n = vehicle.M.shape[1]
+    N = vehicle.size
     batch = (N, omega.size)
     w = omega[None, :]
     w2 = w**2
-    pattern = (model.M != 0) | np.any(model.K != 0, axis=0) | np.any(model.C != 0, axis=0)
+    M, C, K = vehicle.M, vehicle.C, vehicle.K
+    pattern = np.any(M != 0, axis=0) | np.any(K != 0, axis=0) | np.any(C != 0, axis=0)
     # Entries of the dynamic stiffness K - w^2 M + j w C, each an (N, H) array, and the size of
     # each row, sum_j |K_ij| + w^2 |M_ij| + w |C_ij|, against which the pivots are judged.
     entries = {}
     for i, j in zip(*np.nonzero(pattern)):
         entry = np.empty(batch, dtype=complex)
-        entry.real = model.K[:, i, j][:, None] - model.M[i, j] * w2
-        entry.imag = model.C[:, i, j][:, None] * w
+        entry.real = K[:, i, j][:, None] - M[:, i, j][:, None] * w2
+        entry.imag = C[:, i, j][:, None] * w
         entries[int(i), int(j)] = entry
-    size_K = np.abs(model.K).sum(axis=2)  # (N, n)
-    size_C = np.abs(model.C).sum(axis=2)
-    size_M = np.abs(model.M).sum(axis=1)  # (n,)
+    size_K = np.abs(K).sum(axis=2)  # (N, n)
+    size_C = np.abs(C).sum(axis=2)
+    size_M = np.abs(M).sum(axis=2)
     row_scale = [
-        size_K[:, i][:, None] + size_M[i] * w2 + size_C[:, i][:, None] * w for i in range(n)
+        size_K[:, i][:, None] + size_M[:, i][:, None] * w2 + size_C[:, i][:, None] * w
+        for i in range(n)
     ]
-    forcing = model.F @ Q  # (n, H)
-    rhs = [np.broadcast_to(forcing[i][None, :], batch) for i in range(n)]
+    forcing = vehicle.F @ Q  # (N, n, H)
+    rhs = [np.broadcast_to(forcing[:, i], batch) for i in range(n)]
     Z = _finish(entries, rhs, row_scale, _elimination_order(pattern), batch)  # (n, N, H)
     out = np.empty((len(rows), N, omega.size), dtype=complex)
     for r, row in enumerate(rows):
-        direct = model.D[row] @ Q  # (H,)
-        out[r] = direct if np.any(direct != 0) else 0.0
+        direct = vehicle.D[:, row][:, None, :] @ Q  # (N or 1, 1, H)
+        out[r] = direct[:, 0] if np.any(direct != 0) else 0.0
         for j in range(n):
-            s0, s1, s2 = model.S0[row, j], model.S1[row, j], model.S2[row, j]
-            if s0 == 0 and s1 == 0 and s2 == 0:
+            s0, s1, s2 = (S[:, row, j][:, None] for S in (vehicle.S0, vehicle.S1, vehicle.S2))
+            if not (np.any(s0) or np.any(s1) or np.any(s2)):
                 continue
-            gain = (s0 - s2 * omega**2) + 1j * (s1 * omega) if s1 or s2 else s0
+            gain = (s0 - s2 * omega**2) + 1j * (s1 * omega) if np.any(s1) or np.any(s2) else s0
             out[r] += gain * Z[j]
     return out
 
@@ -262,30 +233,6 @@ def _check_velocity(velocity, road):
     return check.positive("velocity", velocity, "m/s")
 
 
-def _check_weighting(weighting, outputs: tuple[str, ...]) -> dict:
-    if weighting is None:
-        return {}
-    if not isinstance(weighting, Mapping):
-        raise ValueError(
-            "weighting must map a new output name to (base_output, gain function of f in Hz), "
-            f"got {type(weighting).__name__}"
-        )
-    checked = {}
-    for name, entry in weighting.items():
-        if name in outputs:
-            raise ValueError(f"weighted output name {name!r} clashes with an output of the car")
-        if not (isinstance(entry, tuple) and len(entry) == 2 and callable(entry[1])):
-            raise ValueError(
-                f"weighting[{name!r}] must be a pair (base_output, gain function), got {entry!r}"
-            )
-        if entry[0] not in outputs:
-            raise ValueError(
-                f"weighting[{name!r}] base output must be one of {list(outputs)}, got {entry[0]!r}"
-            )
-        checked[name] = entry
-    return checked
-
-
 def batched_frequency_response(
     car,
     frequencies_hz,
@@ -293,45 +240,51 @@ def batched_frequency_response(
     designs=None,
     outputs=None,
     wheelbase_delay: bool = True,
+    parameters=None,
 ) -> dict[str, np.ndarray]:
     """Complex response of each output to a unit road height at the front tyre, for many designs.
 
     Parameters
     ----------
-    car : QuarterCar or HalfCar
-        The model.
+    car : vehicle model or LinearVehicle
+        The model (``QuarterCar``, ``HalfCar``, ``SeatedHalfCar``, or a description).
     frequencies_hz : array_like, shape (F,)
         Frequencies, Hz.
     velocity : float, optional
-        Speed, m/s; needed for the wheelbase delay of a HalfCar (``None`` means no delay).
-    designs : array_like, shape (N, 4), optional
-        ``(k3, k4, c1, c2)`` rows replacing those parameters of a HalfCar.
+        Speed, m/s; sets the delay ``offset / velocity`` of the inputs behind the front one
+        (``None`` means no delay).
+    designs : array_like, shape (N, P), optional
+        Rows of ``parameters`` values replacing those of the car (default ``k3, k4, c1, c2``
+        for a half-car).
     outputs : sequence of str, optional
         Which outputs; by default all of the car's.
     wheelbase_delay : bool
-        Delay the rear input by ``(a + b) / velocity`` (HalfCar only).
+        Delay the inputs behind the front one (default) or feed them in phase.
+    parameters : sequence of str, optional
+        Names of the columns of ``designs`` (any parameters of the car).
 
     Returns
     -------
     dict of str to ndarray of complex
-        Shape (F,) per output without ``designs``, (N, F) with them; output units per metre of
-        road height.
+        Shape (F,) per output for the car's own design, (N, F) with ``designs``; output units
+        per metre of road height.
     """
-    model = _model(car, designs)
+    vehicle = as_vehicle(car, designs, parameters)
     frequencies = check.finite_array("frequencies_hz", frequencies_hz).ravel()
-    names = _check_outputs(outputs, model.outputs)
-    delayed = wheelbase_delay and velocity is not None and model.wheelbase is not None
+    names = _check_outputs(outputs, vehicle.outputs)
+    delayed = wheelbase_delay and velocity is not None
     v = check.positive("velocity", velocity, "m/s") if delayed else None
-    rows = [model.outputs.index(name) for name in names]
+    delays = vehicle.delays(v, delayed)
+    rows = [vehicle.outputs.index(name) for name in names]
     omega = 2.0 * np.pi * frequencies
-    N = model.K.shape[0]
+    N = vehicle.size
     result = np.empty((len(rows), N, omega.size), dtype=complex)
     block = max(1, _MAX_SYSTEMS // N)
     for start in range(0, omega.size, block):
         w = omega[start : start + block]
-        Q = _rear_phasor(w, model, v, delayed)
-        result[:, :, start : start + block] = _responses_chunk(model, w, Q, rows)
-    if designs is None:
+        Q = _input_phasors(w, delays)
+        result[:, :, start : start + block] = _responses_chunk(vehicle, w, Q, rows)
+    if not vehicle.batched:
         result = result[:, 0, :]
     return {name: result[r] for r, name in enumerate(names)}
 
@@ -358,35 +311,42 @@ def rms_response(
     outputs=None,
     weighting: Weighting | None = None,
     wheelbase_delay: bool = True,
+    parameters=None,
 ) -> dict[str, float | np.ndarray]:
     """Steady-state RMS of every output of a car driven over a harmonic road.
 
     Exact in the frequency domain: each harmonic of the road, met at ``f_i = n_i v``, goes
-    through the car's frequency response (the rear input of a HalfCar delayed by
-    ``exp(-j 2 pi f_i (a + b) / v)``), and ``rms = sqrt(sum_i |H_i a_i|^2 / 2)`` with ``a_i`` the
-    complex road amplitude (harmonics sharing a wavenumber are merged first). This is the RMS
-    over one period of a periodic road (a RandomRoad repeats every ``length`` metres), or the
-    long-time RMS otherwise.
+    through the car's frequency response (each input behind the front one delayed by
+    ``exp(-j 2 pi f_i offset / v)``, for a half-car the rear by ``(a + b) / v``), and
+    ``rms = sqrt(sum_i |H_i a_i|^2 / 2)`` with ``a_i`` the complex road amplitude (harmonics
+    sharing a wavenumber are merged first). This is the RMS over one period of a periodic road (a
+    RandomRoad repeats every ``length`` metres), or the long-time RMS otherwise.
 
     Parameters
     ----------
-    car : QuarterCar or HalfCar
-        The model. A QuarterCar's single input is the front road height.
-    road : HarmonicRoad or RandomRoad
-        The road profile.
+    car : vehicle model or LinearVehicle
+        The model (``QuarterCar``, ``HalfCar``, ``SeatedHalfCar``, or a description). A
+        QuarterCar's single input is the front road height.
+    road : road with complex_amplitudes()
+        The road profile: a HarmonicRoad or a RandomRoad.
     velocity : float, optional
         Forward speed, m/s (> 0); defaults to ``road.velocity`` for a RandomRoad.
-    designs : array_like, shape (N, 4), optional
-        ``(k3, k4, c1, c2)`` rows (N/m, N/m, N s/m, N s/m) replacing those parameters of a
-        HalfCar; all N designs are evaluated together, vectorized.
+    designs : array_like, shape (N, P), optional
+        Rows of ``parameters`` values (SI units) replacing those of the car -- by default
+        ``(k3, k4, c1, c2)`` (N/m, N/m, N s/m, N s/m) for a half-car; all N designs are
+        evaluated together, vectorized.
     outputs : sequence of str, optional
         Outputs to compute (car outputs and weighted ones); by default all.
     weighting : mapping, optional
-        Extra frequency-weighted outputs, ``{name: (base_output, gain)}`` where ``gain(f_hz)``
-        returns each harmonic's gain. This is the hook for a comfort measure such as
-        ``{"body_acceleration_wk": ("body_acceleration", iso2631_wk_gain)}`` (ISO 2631-1).
+        Extra frequency-weighted outputs, ``{name: (base_output, weighting)}`` with a
+        :class:`suspension.comfort.Weighting` or a function ``gain(f_hz)`` giving each
+        harmonic's gain: ``{"body_acceleration_wk": ("body_acceleration", comfort.WK)}`` is the
+        ISO 2631-1 comfort measure (:func:`suspension.comfort.wk_outputs` builds it).
     wheelbase_delay : bool
-        Delay the rear road input by ``(a + b) / v`` (default) or feed both tyres in phase.
+        Delay the inputs behind the front one by ``offset / v`` (default) or feed all tyres in
+        phase.
+    parameters : sequence of str, optional
+        Names of the columns of ``designs``: any parameters of the car (``k1, k2``, ...).
 
     Returns
     -------
@@ -403,30 +363,32 @@ def rms_response(
     ['body_acceleration', 'body_displacement', 'pitch']
     """
     v = _check_velocity(velocity, road)
-    model = _model(car, designs)
-    extra = _check_weighting(weighting, model.outputs)
-    names = _check_outputs(outputs, model.outputs + tuple(extra))
+    vehicle = as_vehicle(car, designs, parameters)
+    extra = check_weighting(weighting, vehicle.outputs)
+    names = _check_outputs(outputs, vehicle.outputs + tuple(extra))
     base_names = sorted(
-        {name if name in model.outputs else extra[name][0] for name in names},
-        key=model.outputs.index,
+        {name if name in vehicle.outputs else extra[name][0] for name in names},
+        key=vehicle.outputs.index,
     )
-    rows = [model.outputs.index(name) for name in base_names]
+    rows = [vehicle.outputs.index(name) for name in base_names]
     wavenumbers, phasors = _harmonics_of(road)
     omega_all = 2.0 * np.pi * wavenumbers * v
-    N = model.K.shape[0]
+    delays = vehicle.delays(v, wheelbase_delay)
+    N = vehicle.size
     sums = {name: np.zeros(N) for name in names}
     block = max(1, _MAX_SYSTEMS // N)
     for start in range(0, omega_all.size, block):
         omega = omega_all[start : start + block]
         power = np.abs(phasors[start : start + block]) ** 2 / 2.0  # (H,) m^2
-        Q = _rear_phasor(omega, model, v, wheelbase_delay)
-        Y = _responses_chunk(model, omega, Q, rows)  # (len(rows), N, H)
+        Q = _input_phasors(omega, delays)
+        Y = _responses_chunk(vehicle, omega, Q, rows)  # (len(rows), N, H)
         squared = {base: np.abs(Y[r]) ** 2 for r, base in enumerate(base_names)}
         for name in names:
-            if name in model.outputs:
+            if name in vehicle.outputs:
                 sums[name] += squared[name] @ power
             else:
-                base, gain = extra[name]
+                base, weight = extra[name]
+                gain = gain_function(weight)
                 g = np.abs(np.asarray(gain(omega / (2.0 * np.pi)), dtype=complex)) ** 2
                 if g.shape != omega.shape or not np.all(np.isfinite(g)):
                     raise ValueError(
@@ -436,6 +398,6 @@ def rms_response(
     # A singular system (an undamped resonance hit exactly) has an unbounded steady state; its
     # infinite terms may have combined into nan.
     rms = {name: np.sqrt(np.where(np.isnan(sums[name]), np.inf, sums[name])) for name in names}
-    if designs is None:
+    if not vehicle.batched:
         return {name: float(value[0]) for name, value in rms.items()}
     return rms

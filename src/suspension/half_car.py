@@ -34,20 +34,13 @@ suspension travels, tyre forces and their RMS values are unchanged.
 
 from __future__ import annotations
 
-import dataclasses
 from dataclasses import dataclass
 
 import numpy as np
 
 from suspension import _validation as check
-from suspension.linear import (
-    StateSpace,
-    damped_modes,
-    frequency_response,
-    second_order_to_state_space,
-    undamped_modes,
-)
 from suspension.quarter_car import QuarterCar
+from suspension.vehicle import LinearModel
 
 HALF_CAR_OUTPUTS = (
     "body_displacement",
@@ -59,59 +52,17 @@ HALF_CAR_OUTPUTS = (
     "tire_force_front",
     "tire_force_rear",
 )
-"""Names of the half-car outputs, in the row order of :meth:`HalfCar.state_space`."""
+"""Names of the half-car outputs, in the row order of its output matrices."""
+
+HALF_CAR_UNITS = ("m", "rad", "m/s^2", "rad/s^2", "m", "m", "N", "N")
+"""SI unit of each output in ``HALF_CAR_OUTPUTS``."""
 
 DESIGN_PARAMETERS = ("k3", "k4", "c1", "c2")
 """The paper's design variables, in the column order of a ``designs`` array."""
 
-_DESIGN_UNITS = {"k3": "N/m", "k4": "N/m", "c1": "N s/m", "c2": "N s/m"}
-
-
-def check_designs(designs) -> np.ndarray:
-    """Validate an array of designs, one ``(k3, k4, c1, c2)`` row per design.
-
-    Parameters
-    ----------
-    designs : array_like, shape (N, 4)
-        Front and rear suspension spring (N/m, > 0) and front and rear damper (N s/m, >= 0).
-
-    Returns
-    -------
-    ndarray of float, shape (N, 4)
-        The designs as a new float array.
-
-    Raises
-    ------
-    ValueError
-        If the shape is not ``(N, 4)`` with ``N >= 1``, an entry is NaN or infinite, a spring is
-        not positive or a damper is negative. The message names the row and the parameter.
-    """
-    array = check.finite_array("designs", designs)
-    if array.ndim != 2 or array.shape[1] != len(DESIGN_PARAMETERS) or array.shape[0] < 1:
-        raise ValueError(
-            "designs must be an (N, 4) array of (k3, k4, c1, c2) rows with N >= 1, "
-            f"got shape {array.shape}"
-        )
-    for column, name in enumerate(DESIGN_PARAMETERS):
-        values = array[:, column]
-        bad = values <= 0.0 if name.startswith("k") else values < 0.0
-        if np.any(bad):
-            row = int(np.flatnonzero(bad)[0])
-            allowed = "positive (> 0" if name.startswith("k") else "zero or positive (>= 0"
-            raise ValueError(
-                f"designs[{row}, {column}] ({name}) must be {allowed} {_DESIGN_UNITS[name]}), "
-                f"got {float(values[row])!r}"
-            )
-    return np.array(array, dtype=float)
-
-
-def _is_infinite_speed(velocity: object) -> bool:
-    """True for ``+inf`` given as a real number (meaning: no wheelbase delay)."""
-    return isinstance(velocity, (float, np.floating)) and velocity == np.inf
-
 
 @dataclass(frozen=True)
-class HalfCar:
+class HalfCar(LinearModel):
     """A linear half-car model (4 degrees of freedom: bounce, pitch, front and rear wheel).
 
     The default vehicle joins two published sets of numbers. The body is the automobile of the
@@ -161,27 +112,32 @@ class HalfCar:
     c1: float = 1_600.0
     c2: float = 1_500.0
 
-    def __post_init__(self) -> None:
-        check.check_fields(
-            self,
-            positive_fields=(
-                ("ms", "kg"),
-                ("Iy", "kg m^2"),
-                ("m1", "kg"),
-                ("m2", "kg"),
-                ("a", "m"),
-                ("b", "m"),
-                ("k1", "N/m"),
-                ("k2", "N/m"),
-                ("k3", "N/m"),
-                ("k4", "N/m"),
-            ),
-            non_negative_fields=(("c1", "N s/m"), ("c2", "N s/m")),
-        )
-
-    def replace(self, **changes: float) -> "HalfCar":
-        """A copy with some parameters changed, e.g. ``car.replace(k3=25_000.0)``."""
-        return dataclasses.replace(self, **changes)
+    coordinates = ("zs", "theta", "z1", "z2")
+    """Names of the coordinates ``z`` (bounce m, pitch rad, front and rear wheel m)."""
+    inputs = ("q1", "q2")
+    """Names of the road inputs under the front and the rear tyre (m)."""
+    outputs = HALF_CAR_OUTPUTS
+    """Names of the outputs: ``body_displacement`` zs (m), ``pitch`` theta (rad),
+    ``body_acceleration`` zs'' (m/s^2, vertical at the centre of gravity),
+    ``pitch_acceleration`` theta'' (rad/s^2), ``travel_front`` = zs + a theta - z1 and
+    ``travel_rear`` = zs - b theta - z2 (m, positive in extension), ``tire_force_front`` =
+    k1 (q1 - z1) and ``tire_force_rear`` = k2 (q2 - z2) (N, dynamic tyre loads, positive in
+    compression)."""
+    output_units = HALF_CAR_UNITS
+    design_parameters = DESIGN_PARAMETERS
+    positive_fields = (
+        ("ms", "kg"),
+        ("Iy", "kg m^2"),
+        ("m1", "kg"),
+        ("m2", "kg"),
+        ("a", "m"),
+        ("b", "m"),
+        ("k1", "N/m"),
+        ("k2", "N/m"),
+        ("k3", "N/m"),
+        ("k4", "N/m"),
+    )
+    non_negative_fields = (("c1", "N s/m"), ("c2", "N s/m"))
 
     @property
     def wheelbase(self) -> float:
@@ -192,230 +148,84 @@ class HalfCar:
         """Time (s) by which the rear tyre follows the front one at ``velocity`` (m/s)."""
         return self.wheelbase / check.positive("velocity", velocity, "m/s")
 
-    @property
-    def design(self) -> np.ndarray:
-        """This car's design variables ``(k3, k4, c1, c2)`` as an array of shape (4,)."""
-        return np.array([self.k3, self.k4, self.c1, self.c2])
+    def tuned_elements(self) -> tuple[tuple[str, str, float, str], ...]:
+        """Each suspension spring, its damper, the static body mass it carries (kg) and its band.
 
-    def design_matrices(self, designs) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-        """Matrices of many variants of this car that differ only in ``(k3, k4, c1, c2)``.
+        The front axle carries ``ms b / (a + b)`` and the rear ``ms a / (a + b)``, by the lever
+        rule; ``"ride"`` names the band of body frequencies in
+        :data:`suspension.problem.FREQUENCY_BANDS`.
+        """
+        front = self.ms * self.b / (self.a + self.b)
+        rear = self.ms * self.a / (self.a + self.b)
+        return (("k3", "c1", front, "ride"), ("k4", "c2", rear, "ride"))
 
-        Parameters
-        ----------
-        designs : array_like, shape (N, 4)
-            One ``(k3, k4, c1, c2)`` row per variant (N/m, N/m, N s/m, N s/m).
+    def second_order(self, p) -> dict[str, np.ndarray]:
+        """Matrices of ``N`` half-cars at once, for ``z = (zs, theta, z1, z2)``.
+
+        ``p`` maps each parameter to an array of ``N`` values (any of them may differ between
+        the designs: the springs and dampers, the tyres, the masses, even ``a`` and ``b``).
 
         Returns
         -------
-        M : ndarray, shape (4, 4)
-            Mass matrix (kg, kg m^2), the same for every design.
-        C : ndarray, shape (N, 4, 4)
-            Damping matrix of each design, N s/m (N m s/rad in the pitch row and column).
-        K : ndarray, shape (N, 4, 4)
-            Stiffness matrix of each design, N/m (N m/rad in the pitch row and column).
-        F : ndarray, shape (4, 2)
-            Road-input matrix, N/m, the same for every design.
-        """
-        d = check_designs(designs)
-        k3, k4, c1, c2 = d.T
-        M = np.diag([self.ms, self.Iy, self.m1, self.m2])
-        K = self._suspension_matrix(k3, k4)
-        K[:, 2, 2] += self.k1
-        K[:, 3, 3] += self.k2
-        C = self._suspension_matrix(c1, c2)
-        F = np.array([[0.0, 0.0], [0.0, 0.0], [self.k1, 0.0], [0.0, self.k2]])
-        return M, C, K, F
-
-    def _suspension_matrix(self, front, rear) -> np.ndarray:
-        """Stack of 4x4 matrices of front and rear suspension elements (springs or dampers).
-
-        An element of rate ``r`` between body point ``zs + l theta`` and a wheel ``zw`` adds
-        ``r [1, l, -1]^T [1, l, -1]`` in the rows and columns ``(zs, theta, zw)``.
-        """
-        a, b = self.a, self.b
-        out = np.zeros((front.size, 4, 4))
-        for rate, lever, wheel in ((front, a, 2), (rear, -b, 3)):
-            vector = np.zeros((4,))
-            vector[[0, 1, wheel]] = (1.0, lever, -1.0)
-            out += rate[:, None, None] * np.outer(vector, vector)
-        return out
-
-    def matrices(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-        """Mass, damping, stiffness and road-input matrices for ``z = (zs, theta, z1, z2)``.
-
-        Returns
-        -------
-        M : ndarray, shape (4, 4)
-            ``diag(ms, Iy, m1, m2)``, kg and kg m^2.
-        C : ndarray, shape (4, 4)
-            Damping matrix, N s/m (N m s/rad in the pitch row and column)::
+        dict of ndarray
+            ``M = diag(ms, Iy, m1, m2)`` (kg, kg m^2), shape (N, 4, 4); the damping matrix
+            ``C`` (N s/m, N m s/rad in the pitch row and column)::
 
                 [[ c1 + c2,      a c1 - b c2,      -c1,   -c2 ],
                  [ a c1 - b c2,  a^2 c1 + b^2 c2,  -a c1,  b c2],
                  [-c1,          -a c1,              c1,    0  ],
                  [-c2,           b c2,              0,     c2 ]]
 
-        K : ndarray, shape (4, 4)
-            Stiffness matrix, N/m: the same pattern with ``k3, k4`` in place of ``c1, c2``,
-            plus the tyres ``k1`` and ``k2`` on the wheel diagonal.
-        F : ndarray, shape (4, 2)
-            Road-input matrix, N/m: ``k1`` drives the front wheel from ``q1`` and ``k2`` the rear
-            wheel from ``q2``.
+            and the stiffness matrix ``K`` (N/m): the same pattern with ``k3, k4`` in place of
+            ``c1, c2``, plus the tyres ``k1`` and ``k2`` on the wheel diagonal; ``F`` (N/m,
+            shape (N, 4, 2)): ``k1`` drives the front wheel from ``q1`` and ``k2`` the rear
+            wheel from ``q2``; the output maps ``S0, S1, S2, D`` (rows in
+            ``HALF_CAR_OUTPUTS`` order) and ``input_offsets`` ``(0, a + b)``.
         """
-        M, C, K, F = self.design_matrices(self.design[None, :])
-        return M, C[0], K[0], F
+        N = p["ms"].size
+        M = np.zeros((N, 4, 4))
+        for i, name in enumerate(("ms", "Iy", "m1", "m2")):
+            M[:, i, i] = p[name]
+        K = self._suspension_matrix(p["k3"], p["k4"], p["a"], p["b"])
+        K[:, 2, 2] += p["k1"]
+        K[:, 3, 3] += p["k2"]
+        C = self._suspension_matrix(p["c1"], p["c2"], p["a"], p["b"])
+        F = np.zeros((N, 4, 2))
+        F[:, 2, 0], F[:, 3, 1] = p["k1"], p["k2"]
+        return {"M": M, "C": C, "K": K, "F": F, **self._outputs(p),
+                "input_offsets": np.stack([np.zeros(N), p["a"] + p["b"]], axis=1)}
 
-    coordinates = ("zs", "theta", "z1", "z2")
-    """Names of the coordinates ``z`` (bounce m, pitch rad, front and rear wheel m)."""
-    inputs = ("q1", "q2")
-    """Names of the road inputs under the front and the rear tyre (m)."""
-    outputs = HALF_CAR_OUTPUTS
-    """Names of the outputs, in the row order of :meth:`output_matrices`."""
+    @staticmethod
+    def _suspension_matrix(front, rear, a, b) -> np.ndarray:
+        """Stack of 4x4 matrices of front and rear suspension elements (springs or dampers).
 
-    @property
-    def input_offsets(self) -> tuple[float, float]:
-        """Where each road input acts, m behind the front axle: ``(0, a + b)``."""
-        return (0.0, self.wheelbase)
-
-    def output_matrices(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-        """Outputs as ``y = S0 z + S1 z' + S2 z'' + D q``, rows in ``HALF_CAR_OUTPUTS`` order.
-
-        These maps do not depend on the suspension springs and dampers, which is what lets the
-        frequency-domain evaluation of many designs share them.
-
-        Returns
-        -------
-        S0, S1, S2 : ndarray, shape (8, 4)
-            Weights of the displacements, velocities and accelerations of ``(zs, theta, z1, z2)``.
-        D : ndarray, shape (8, 2)
-            Direct weights of the road heights ``(q1, q2)`` (N/m in the tyre-force rows).
+        An element of rate ``r`` between body point ``zs + l theta`` and a wheel ``zw`` adds
+        ``r [1, l, -1]^T [1, l, -1]`` in the rows and columns ``(zs, theta, zw)``; ``l = a``
+        at the front, ``-b`` at the rear. Every argument is an array of ``N`` values.
         """
-        a, b = self.a, self.b
-        S0 = np.zeros((8, 4))
-        S1 = np.zeros((8, 4))
-        S2 = np.zeros((8, 4))
-        D = np.zeros((8, 2))
-        S0[0, 0] = 1.0  # body_displacement = zs
-        S0[1, 1] = 1.0  # pitch = theta
-        S2[2, 0] = 1.0  # body_acceleration = zs''
-        S2[3, 1] = 1.0  # pitch_acceleration = theta''
-        S0[4] = (1.0, a, -1.0, 0.0)  # travel_front = zs + a theta - z1
-        S0[5] = (1.0, -b, 0.0, -1.0)  # travel_rear = zs - b theta - z2
-        S0[6, 2], D[6, 0] = -self.k1, self.k1  # tire_force_front = k1 (q1 - z1)
-        S0[7, 3], D[7, 1] = -self.k2, self.k2  # tire_force_rear = k2 (q2 - z2)
-        return S0, S1, S2, D
+        out = np.zeros((front.size, 4, 4))
+        for rate, lever, wheel in ((front, a, 2), (rear, -b, 3)):
+            vector = np.zeros((lever.size, 4))
+            vector[:, 0], vector[:, 1], vector[:, wheel] = 1.0, lever, -1.0
+            out += rate[:, None, None] * (vector[:, :, None] * vector[:, None, :])
+        return out
 
-    def state_space(self) -> StateSpace:
-        """First-order model with state ``(z, z')`` (8 states) and inputs ``(q1, q2)`` (m).
-
-        Outputs, in this order: ``body_displacement`` zs (m), ``pitch`` theta (rad),
-        ``body_acceleration`` zs'' (m/s^2, vertical at the centre of gravity),
-        ``pitch_acceleration`` theta'' (rad/s^2), ``travel_front`` = zs + a theta - z1 and
-        ``travel_rear`` = zs - b theta - z2 (m, positive in extension), ``tire_force_front`` =
-        k1 (q1 - z1) and ``tire_force_rear`` = k2 (q2 - z2) (N, dynamic tyre loads, positive in
-        compression).
-        """
-        M, C, K, F = self.matrices()
-        A, B = second_order_to_state_space(M, C, K, F)
-        S0, S1, S2, D = self.output_matrices()
-        n = M.shape[0]
-        C_out = np.hstack([S0, S1]) + S2 @ A[n:]
-        D_out = D + S2 @ B[n:]
-        return StateSpace(
-            A=A,
-            B=B,
-            C=C_out,
-            D=D_out,
-            states=("zs", "theta", "z1", "z2", "zs_dot", "theta_dot", "z1_dot", "z2_dot"),
-            inputs=("q1", "q2"),
-            outputs=HALF_CAR_OUTPUTS,
-        )
-
-    def natural_frequencies(self) -> np.ndarray:
-        """Undamped natural frequencies in Hz (not rad/s), ascending (4 values).
-
-        For the default car: bounce, pitch, then front and rear wheel hop.
-        """
-        M, _, K, _ = self.matrices()
-        return undamped_modes(M, K)[0]
-
-    def mode_shapes(self) -> np.ndarray:
-        """Undamped mode shapes: column ``i`` is ``(zs, theta, z1, z2)`` of mode ``i``.
-
-        Each column is scaled so that its largest entry is +1; ``zs, z1, z2`` are in m and
-        ``theta`` in rad, so compare ``a theta`` with ``zs`` to judge bounce against pitch.
-        """
-        M, _, K, _ = self.matrices()
-        return undamped_modes(M, K)[1]
-
-    def damping_ratios(self) -> np.ndarray:
-        """Damping ratio of each damped mode (dimensionless), ordered by natural frequency."""
-        return damped_modes(self.state_space().A)[1]
-
-    def frequency_response_matrix(self, frequencies_hz) -> np.ndarray:
-        """Complex response of every output to a unit harmonic of each road input.
-
-        Parameters
-        ----------
-        frequencies_hz : array_like, shape (F,)
-            Frequencies in Hz.
-
-        Returns
-        -------
-        ndarray of complex, shape (F, 8, 2)
-            ``H[f, output, input]`` with outputs in ``HALF_CAR_OUTPUTS`` order and inputs
-            ``(q1, q2)``: output units per metre of road height under that tyre alone.
-        """
-        frequencies = check.finite_array("frequencies_hz", frequencies_hz)
-        return frequency_response(self.state_space(), frequencies.ravel())
-
-    def frequency_response(
-        self,
-        frequencies_hz,
-        velocity: float | None = None,
-        output: str = "body_acceleration",
-        wheelbase_delay: bool = True,
-    ) -> np.ndarray:
-        """Complex response of ``output`` to a harmonic road met by the front tyre.
-
-        The road height under the front tyre is ``q1 = exp(j 2 pi f t)``. With the wheelbase
-        delay the rear tyre meets it ``tau = (a + b) / velocity`` seconds later,
-        ``q2 = q1 exp(-j 2 pi f tau)``, so ``H = H_q1 + H_q2 exp(-j 2 pi f tau)``. Without it
-        both tyres rise and fall together, ``H = H_q1 + H_q2`` (the limit of infinite speed).
-
-        Parameters
-        ----------
-        frequencies_hz : array_like
-            Excitation frequencies seen by the car, Hz (a road wavenumber ``n`` in cycles/m
-            gives ``f = n velocity``).
-        velocity : float or None
-            Forward speed, m/s (> 0). ``None`` or ``inf`` means no delay, as does
-            ``wheelbase_delay=False``.
-        output : str
-            One of ``HALF_CAR_OUTPUTS``.
-        wheelbase_delay : bool
-            Delay the rear input by ``(a + b) / velocity`` (the default) or not.
-
-        Returns
-        -------
-        ndarray of complex
-            ``H(j 2 pi f)`` per metre of front road height, one value per frequency, in the
-            shape of ``frequencies_hz``.
-        """
-        if isinstance(velocity, str):
-            raise ValueError(
-                f"velocity must be a speed in m/s or None, got {velocity!r}; to choose an output "
-                f"pass it by keyword: frequency_response(f, velocity, output={velocity!r})"
-            )
-        system = self.state_space()
-        row = system.output_index(output)
-        frequencies = check.finite_array("frequencies_hz", frequencies_hz)
-        H = frequency_response(system, frequencies.ravel())[:, row, :]
-        rear = np.ones(frequencies.size, dtype=complex)
-        if wheelbase_delay and velocity is not None and not _is_infinite_speed(velocity):
-            tau = self.rear_delay(velocity)
-            rear = np.exp(-2j * np.pi * frequencies.ravel() * tau)
-        return (H[:, 0] + H[:, 1] * rear).reshape(frequencies.shape)
+    @staticmethod
+    def _outputs(p) -> dict[str, np.ndarray]:
+        """``S0, S1, S2, D`` of ``N`` half-cars (rows in ``HALF_CAR_OUTPUTS`` order)."""
+        N = p["ms"].size
+        S0 = np.zeros((N, 8, 4))
+        S2 = np.zeros((N, 8, 4))
+        D = np.zeros((N, 8, 2))
+        S0[:, 0, 0] = 1.0  # body_displacement = zs
+        S0[:, 1, 1] = 1.0  # pitch = theta
+        S2[:, 2, 0] = 1.0  # body_acceleration = zs''
+        S2[:, 3, 1] = 1.0  # pitch_acceleration = theta''
+        S0[:, 4, 0], S0[:, 4, 1], S0[:, 4, 2] = 1.0, p["a"], -1.0  # travel_front = zs + a th - z1
+        S0[:, 5, 0], S0[:, 5, 1], S0[:, 5, 3] = 1.0, -p["b"], -1.0  # travel_rear = zs - b th - z2
+        S0[:, 6, 2], D[:, 6, 0] = -p["k1"], p["k1"]  # tire_force_front = k1 (q1 - z1)
+        S0[:, 7, 3], D[:, 7, 1] = -p["k2"], p["k2"]  # tire_force_rear = k2 (q2 - z2)
+        return {"S0": S0, "S1": np.zeros((N, 8, 4)), "S2": S2, "D": D}
 
     def wheelbase_filter_frequencies(self, velocity: float, count: int) -> np.ndarray:
         """The first ``count`` frequencies (Hz) at which the wheelbase filters out bounce.

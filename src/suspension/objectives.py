@@ -21,42 +21,55 @@ from collections.abc import Sequence
 
 import numpy as np
 
-from suspension.comfort import wk_magnitude
+from suspension.comfort import max_dt, wk_outputs
 from suspension.frequency import rms_response
-from suspension.half_car import HalfCar, check_designs
+from suspension.half_car import HalfCar
 from suspension.simulation import simulate
+from suspension.vehicle import as_vehicle
 
 PAPER_OBJECTIVES = ("body_acceleration", "travel_front", "travel_rear")
 """The paper's objectives: RMS body acceleration (m/s^2), RMS front and rear travel (m)."""
 
 OPTIONAL_OBJECTIVES = ("tire_force_front", "tire_force_rear", "body_acceleration_wk")
-"""Further objectives: RMS dynamic tyre loads (N) and Wk-weighted body acceleration (m/s^2)."""
+"""Further objectives of a half-car: RMS dynamic tyre loads (N) and Wk-weighted body
+acceleration (m/s^2). Any output of the vehicle, and the Wk-weighted version ``name_wk`` of each
+of its comfort outputs, is an objective (:func:`available_objectives`)."""
 
 OBJECTIVES = PAPER_OBJECTIVES + OPTIONAL_OBJECTIVES
-UNITS = {
-    "body_acceleration": "m/s^2",
-    "travel_front": "m",
-    "travel_rear": "m",
-    "tire_force_front": "N",
-    "tire_force_rear": "N",
-    "body_acceleration_wk": "m/s^2",
-}
+"""The half-car's usual objectives (the command line offers these)."""
+
 METHODS = ("frequency", "exact", "rk45", "scipy")
 
-WK_WEIGHTING = {"body_acceleration_wk": ("body_acceleration", wk_magnitude)}
-"""The ISO 2631-1 Wk weighting as the frequency-domain hook of :func:`rms_response`."""
+WK_WEIGHTING = wk_outputs(("body_acceleration",))
+"""The ISO 2631-1 Wk weighting of the body acceleration, as the ``weighting`` option of
+:func:`~suspension.frequency.rms_response` and :func:`~suspension.simulation.simulate`."""
+
+UNITS = {name: HalfCar().vehicle().unit_of[name] for name in OBJECTIVES}
+"""SI unit of each of the half-car's usual objectives."""
 
 
-def check_objectives(objectives: Sequence[str]) -> tuple[str, ...]:
-    """Validate objective names; ``ValueError`` lists the allowed ones."""
+def available_objectives(vehicle) -> dict[str, str]:
+    """Every objective a vehicle offers, with its SI unit: its outputs and their ``_wk`` forms.
+
+    Parameters
+    ----------
+    vehicle : LinearVehicle
+        A description (``car.vehicle()``).
+    """
+    return vehicle.unit_of
+
+
+def check_objectives(objectives: Sequence[str], available: Sequence[str] = OBJECTIVES):
+    """Validate objective names against ``available``; ``ValueError`` lists the allowed ones."""
     if isinstance(objectives, str):
         objectives = (objectives,)
     names = tuple(objectives)
+    allowed = list(available)
     if not names:
-        raise ValueError(f"objectives must name at least one of {list(OBJECTIVES)}")
+        raise ValueError(f"objectives must name at least one of {allowed}")
     for name in names:
-        if name not in OBJECTIVES:
-            raise ValueError(f"objectives must be chosen from {list(OBJECTIVES)}, got {name!r}")
+        if name not in allowed:
+            raise ValueError(f"objectives must be chosen from {allowed}, got {name!r}")
     if len(set(names)) != len(names):
         raise ValueError(f"objectives must not repeat a name, got {list(names)}")
     return names
@@ -64,7 +77,7 @@ def check_objectives(objectives: Sequence[str]) -> tuple[str, ...]:
 
 def objective_matrix(
     designs,
-    car: HalfCar | None = None,
+    car=None,
     road=None,
     velocity: float | None = None,
     objectives: Sequence[str] = PAPER_OBJECTIVES,
@@ -72,45 +85,56 @@ def objective_matrix(
     duration: float = 10.0,
     dt: float = 0.005,
     start: float = 0.0,
+    parameters: Sequence[str] | None = None,
 ) -> np.ndarray:
-    """Objective values of a batch of half-car designs, one row per design.
+    """Objective values of a batch of designs of a car, one row per design.
 
     Parameters
     ----------
-    designs : array_like, shape (N, 4)
-        ``(k3, k4, c1, c2)`` rows: front and rear spring (N/m), front and rear damper (N s/m).
-    car : HalfCar, optional
-        The vehicle whose other parameters are kept (default ``HalfCar()``).
+    designs : array_like, shape (N, P)
+        One row of ``parameters`` values per design; by default ``(k3, k4, c1, c2)``: front
+        and rear spring (N/m), front and rear damper (N s/m).
+    car : vehicle model, optional
+        The vehicle whose other parameters are kept (default ``HalfCar()``); any model
+        (``QuarterCar``, ``HalfCar``, ``SeatedHalfCar``).
     road : HarmonicRoad or RandomRoad
         The road (required).
     velocity : float, optional
         Speed, m/s; default the road's own.
     objectives : sequence of str
-        Names from :data:`OBJECTIVES`; default the paper's three.
+        Outputs of the car or Wk-weighted comfort outputs (``body_acceleration_wk``, ...; see
+        :func:`available_objectives`); default the paper's three.
     method : {"frequency", "exact", "rk45", "scipy"}
         Frequency-domain steady state (default) or a time-domain run (see the module notes).
     duration, dt, start : float
         Time-domain methods only: length of the run (s), output step (s), and the time (s)
         after which the RMS is taken.
+    parameters : sequence of str, optional
+        Names of the columns of ``designs``: any parameters of the car (default its
+        ``design_parameters``).
 
     Returns
     -------
     ndarray, shape (N, n_objectives)
-        Column ``j`` holds objective ``objectives[j]`` in its SI unit (:data:`UNITS`).
+        Column ``j`` holds objective ``objectives[j]`` in its SI unit.
     """
-    names = check_objectives(objectives)
     if method not in METHODS:
         raise ValueError(f"method must be one of {list(METHODS)}, got {method!r}")
     if road is None:
         raise ValueError("road is required: a HarmonicRoad or RandomRoad to drive over")
     car = HalfCar() if car is None else car
-    designs = check_designs(designs)
+    vehicle = as_vehicle(car, designs, parameters)
+    weighted = wk_outputs(vehicle.comfort_outputs)
+    names = check_objectives(objectives, available_objectives(vehicle))
+    weighting = {name: weighted[name] for name in names if name in weighted}
     if method == "frequency":
-        weighting = WK_WEIGHTING if "body_acceleration_wk" in names else None
-        rms = rms_response(car, road, velocity, designs=designs, outputs=names, weighting=weighting)
+        rms = rms_response(vehicle, road, velocity, outputs=names, weighting=weighting)
     else:
-        if "body_acceleration_wk" in names and dt >= 0.04:
-            raise ValueError(f"dt must be below 0.04 s for the Wk-weighted objective, got {dt!r}")
-        result = simulate(car, road, velocity, duration, dt, method=method, designs=designs)
+        if weighting and not dt < max_dt():
+            raise ValueError(
+                f"dt must be below {max_dt()!r} s for the Wk-weighted objectives, got {dt!r}"
+            )
+        result = simulate(vehicle, road, velocity, duration, dt, method=method,
+                          outputs=names, weighting=weighting)
         rms = result.rms(start)
     return np.column_stack([np.atleast_1d(rms[name]) for name in names])

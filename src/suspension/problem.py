@@ -1,15 +1,18 @@
-"""The suspension optimization problem: a half-car, a road, a speed and objectives for NSGA-II.
+"""The suspension optimization problem: a car, a road, a speed and objectives for NSGA-II.
 
-The design variables are by default the paper's ``k3, k4`` (front and rear suspension springs,
-N/m) and ``c1, c2`` (front and rear dampers, N s/m); the tyre stiffnesses ``k1, k2`` (N/m) can
-be added, as the paper's solution class allows.
+The design variables are by default the car's ``design_parameters``: for a half-car the paper's
+``k3, k4`` (front and rear suspension springs, N/m) and ``c1, c2`` (front and rear dampers,
+N s/m). Any other parameters can be optimized instead or as well -- the tyre stiffnesses
+``k1, k2`` (N/m), as the paper's solution class allows, or the seat spring and damper of a
+:class:`~suspension.seated_car.SeatedHalfCar` -- all designs evaluated together.
 
 Default bounds are derived from the car rather than picked: each axle carries the static share
 of the body mass (``ms b / (a + b)`` at the front, ``ms a / (a + b)`` at the rear), and its spring
 gives that mass a ride frequency between 0.7 and 1.6 Hz -- the band of passenger cars, around the
 1 Hz of a comfortable ride (Gillespie 1992, Chapter 5) -- while its damper gives a corner damping
-ratio from 0.1 at the softest spring to 0.6 at the stiffest. Tyre stiffness, when optimized,
-ranges over half to twice the car's value.
+ratio from 0.1 at the softest spring to 0.6 at the stiffest. A seat spring gives the occupant a
+frequency between 1.5 Hz (a suspension seat) and 6 Hz (a stiff cushion). Any other parameter,
+the tyre stiffness say, ranges over half to twice the car's value.
 """
 
 from __future__ import annotations
@@ -23,71 +26,73 @@ import numpy as np
 from suspension import _validation as check
 from suspension.half_car import HalfCar
 from suspension.multiobjective import NSGA2Result, nsga2
-from suspension.objectives import PAPER_OBJECTIVES, UNITS, check_objectives, objective_matrix
+from suspension.objectives import (
+    PAPER_OBJECTIVES,
+    available_objectives,
+    check_objectives,
+    objective_matrix,
+)
 from suspension.road import RandomRoad
+from suspension.vehicle import as_model, check_parameters
 
 VARIABLES = ("k3", "k4", "c1", "c2", "k1", "k2")
-VARIABLE_UNITS = {"k3": "N/m", "k4": "N/m", "c1": "N s/m", "c2": "N s/m", "k1": "N/m", "k2": "N/m"}
-RIDE_FREQUENCY_BAND = (0.7, 1.6)  # Hz
+"""The half-car's design variables with the tyres (the paper's solution class)."""
+RIDE_FREQUENCY_BAND = (0.7, 1.6)  # Hz, body on an axle spring
+SEAT_FREQUENCY_BAND = (1.5, 6.0)  # Hz, occupant on a seat spring
+FREQUENCY_BANDS = {"ride": RIDE_FREQUENCY_BAND, "seat": SEAT_FREQUENCY_BAND}
 DAMPING_RATIO_BAND = (0.1, 0.6)
 
 
-def default_bounds(car: HalfCar, variables: Sequence[str] = VARIABLES[:4]) -> np.ndarray:
+def default_bounds(car, variables: Sequence[str] | None = None) -> np.ndarray:
     """Bounds (lower, upper) of each design variable, derived from the car (see module notes).
+
+    Parameters
+    ----------
+    car : vehicle model
+        Its ``tuned_elements()`` name each spring, its damper, the mass it carries (kg) and
+        its frequency band (a key of ``FREQUENCY_BANDS``).
+    variables : sequence of str, optional
+        Parameters of the car; default its ``design_parameters``.
 
     Returns
     -------
     ndarray, shape (len(variables), 2)
-        In N/m for springs and N s/m for dampers.
+        In N/m for springs and N s/m for dampers (the unit of each parameter).
     """
-    axle_mass = {"front": car.ms * car.b / (car.a + car.b), "rear": car.ms * car.a / (car.a + car.b)}
-    low_f, high_f = RIDE_FREQUENCY_BAND
+    names = check_parameters(car, variables, "variables")
     low_z, high_z = DAMPING_RATIO_BAND
-
-    def spring(mass):
-        return mass * (2 * math.pi * low_f) ** 2, mass * (2 * math.pi * high_f) ** 2
-
-    def damper(mass):
-        soft, stiff = spring(mass)
-        return 2 * low_z * math.sqrt(soft * mass), 2 * high_z * math.sqrt(stiff * mass)
-
-    table = {
-        "k3": spring(axle_mass["front"]),
-        "k4": spring(axle_mass["rear"]),
-        "c1": damper(axle_mass["front"]),
-        "c2": damper(axle_mass["rear"]),
-        "k1": (0.5 * car.k1, 2.0 * car.k1),
-        "k2": (0.5 * car.k2, 2.0 * car.k2),
-    }
-    return np.array([table[name] for name in variables], dtype=float)
-
-
-def _check_variables(variables: Sequence[str]) -> tuple[str, ...]:
-    names = tuple(variables)
-    allowed_sets = (VARIABLES[:4], VARIABLES)
-    if names not in allowed_sets:
-        raise ValueError(
-            f"variables must be {list(VARIABLES[:4])} or {list(VARIABLES)}, got {list(names)}"
+    table = {}
+    for spring_name, damper_name, mass, band in car.tuned_elements():
+        low_f, high_f = FREQUENCY_BANDS[band]
+        soft, stiff = mass * (2 * math.pi * low_f) ** 2, mass * (2 * math.pi * high_f) ** 2
+        table[spring_name] = (soft, stiff)
+        table[damper_name] = (
+            2 * low_z * math.sqrt(soft * mass),
+            2 * high_z * math.sqrt(stiff * mass),
         )
-    return names
+    rows = [table.get(name, (0.5 * getattr(car, name), 2.0 * getattr(car, name))) for name in names]
+    return np.array(rows, dtype=float)
 
 
 @dataclass(frozen=True)
 class SuspensionProblem:
-    """Tune a half-car's suspension for comfort against travel, for :func:`nsga2`.
+    """Tune a car's suspension for comfort against travel, for :func:`nsga2`.
 
     Parameters
     ----------
-    car : HalfCar
-        The vehicle; its design variables are replaced by each design.
+    car : vehicle model
+        The vehicle (default ``HalfCar()``; any model, ``SeatedHalfCar`` say); its design
+        variables are replaced by each design.
     road : RandomRoad or HarmonicRoad
         The road driven over.
     velocity : float
         Speed, m/s (default: the road's own).
     objectives : sequence of str
-        Default the paper's three (RMS body acceleration, RMS front and rear travel).
-    variables : sequence of str
-        ``("k3", "k4", "c1", "c2")`` (default) or with ``"k1", "k2"`` appended.
+        Default the paper's three (RMS body acceleration, RMS front and rear travel); any output
+        of the car or Wk-weighted comfort output (``seat_acceleration_wk``, ...).
+    variables : sequence of str, optional
+        Distinct parameters of the car; default its ``design_parameters`` (``k3, k4, c1, c2``
+        for a half-car), e.g. with ``"k1", "k2"`` appended.
     bounds : array_like, optional
         (n_var, 2) lower and upper bounds; default :func:`default_bounds`.
     method : str
@@ -100,11 +105,11 @@ class SuspensionProblem:
         Time-domain methods only (s).
     """
 
-    car: HalfCar = field(default_factory=HalfCar)
+    car: object = field(default_factory=HalfCar)
     road: object = field(default_factory=lambda: RandomRoad(roughness="C", velocity=20.0))
     velocity: float | None = None
     objectives: tuple[str, ...] = PAPER_OBJECTIVES
-    variables: tuple[str, ...] = VARIABLES[:4]
+    variables: tuple[str, ...] | None = None
     bounds: np.ndarray | None = None
     method: str = "frequency"
     travel_limit: float | None = None
@@ -113,10 +118,10 @@ class SuspensionProblem:
     start: float = 0.0
 
     def __post_init__(self) -> None:
-        if not isinstance(self.car, HalfCar):
-            raise ValueError(f"car must be a HalfCar, got {type(self.car).__name__}")
-        object.__setattr__(self, "objectives", check_objectives(self.objectives))
-        object.__setattr__(self, "variables", _check_variables(self.variables))
+        as_model(self.car)
+        available = available_objectives(self.car.vehicle())
+        object.__setattr__(self, "objectives", check_objectives(self.objectives, available))
+        object.__setattr__(self, "variables", check_parameters(self.car, self.variables, "variables"))
         if self.velocity is None:
             velocity = getattr(self.road, "velocity", None)
             if velocity is None:
@@ -130,11 +135,12 @@ class SuspensionProblem:
                 f"bounds must have shape ({len(self.variables)}, 2), one (lower, upper) row per "
                 f"variable {list(self.variables)}, got {bounds.shape}"
             )
+        units, positive = self.car.parameter_units(), dict(self.car.positive_fields)
         for (low, high), name in zip(bounds, self.variables):
-            if not 0 <= low < high or (name.startswith("k") and low == 0):
+            if not 0 <= low < high or (name in positive and low == 0):
                 raise ValueError(
-                    f"bounds of {name} must satisfy 0 {'<' if name.startswith('k') else '<='} "
-                    f"lower < upper ({VARIABLE_UNITS[name]}), got [{low!r}, {high!r}]"
+                    f"bounds of {name} must satisfy 0 {'<' if name in positive else '<='} "
+                    f"lower < upper ({units[name]}), got [{low!r}, {high!r}]"
                 )
         bounds.flags.writeable = False
         object.__setattr__(self, "bounds", bounds)
@@ -146,7 +152,8 @@ class SuspensionProblem:
     @property
     def units(self) -> tuple[str, ...]:
         """SI unit of each objective."""
-        return tuple(UNITS[name] for name in self.objectives)
+        units = available_objectives(self.car.vehicle())
+        return tuple(units[name] for name in self.objectives)
 
     def _rms(self, X: np.ndarray, names: Sequence[str]) -> np.ndarray:
         X = np.asarray(X, dtype=float)
@@ -155,16 +162,9 @@ class SuspensionProblem:
                 f"X must be an (N, {len(self.variables)}) array of {list(self.variables)} rows, "
                 f"got shape {X.shape}"
             )
-        options = dict(velocity=self.velocity, objectives=names, method=self.method,
-                       duration=self.duration, dt=self.dt, start=self.start)
-        if len(self.variables) == 4:
-            return objective_matrix(X, self.car, self.road, **options)
-        # Tyre stiffness changes the car itself: one batch per design (slower, but exact).
-        rows = [
-            objective_matrix(x[None, :4], self.car.replace(k1=x[4], k2=x[5]), self.road, **options)
-            for x in X
-        ]
-        return np.vstack(rows)
+        return objective_matrix(X, self.car, self.road, velocity=self.velocity, objectives=names,
+                                method=self.method, duration=self.duration, dt=self.dt,
+                                start=self.start, parameters=self.variables)
 
     def evaluate(self, X) -> np.ndarray:
         """Objective matrix (N, n_obj) of designs ``X`` (N, n_var), in the units of :attr:`units`."""

@@ -11,25 +11,17 @@ with ``zs`` and ``zu`` measured upwards from static equilibrium and ``q`` the ro
 
 from __future__ import annotations
 
-import dataclasses
 from dataclasses import dataclass
 
 import numpy as np
 
-from suspension import _validation as check
-from suspension.linear import (
-    StateSpace,
-    damped_modes,
-    frequency_response,
-    second_order_to_state_space,
-    undamped_modes,
-)
+from suspension.vehicle import LinearModel
 
 QUARTER_CAR_OUTPUTS = ("body_displacement", "body_acceleration", "travel", "tire_force")
 
 
 @dataclass(frozen=True)
-class QuarterCar:
+class QuarterCar(LinearModel):
     """A linear quarter-car model (2 degrees of freedom).
 
     The default is the rear corner of a mid-range saloon car from Barton & Fieldhouse,
@@ -58,126 +50,55 @@ class QuarterCar:
     cs: float = 1_500.0
     kt: float = 192_000.0
 
-    def __post_init__(self) -> None:
-        check.check_fields(
-            self,
-            positive_fields=(("ms", "kg"), ("mu", "kg"), ("ks", "N/m"), ("kt", "N/m")),
-            non_negative_fields=(("cs", "N s/m"),),
-        )
-
-    def replace(self, **changes: float) -> "QuarterCar":
-        """A copy with some parameters changed, e.g. ``car.replace(cs=2000.0)``."""
-        return dataclasses.replace(self, **changes)
-
-    def matrices(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-        """Mass, damping, stiffness and road-input matrices for ``z = (zs, zu)``.
-
-        Returns
-        -------
-        M : ndarray, shape (2, 2)
-            Mass matrix, kg.
-        C : ndarray, shape (2, 2)
-            Damping matrix, N s/m.
-        K : ndarray, shape (2, 2)
-            Stiffness matrix, N/m.
-        F : ndarray, shape (2, 1)
-            Road-input matrix, N/m: the force on each mass per metre of road height ``q``.
-        """
-        M = np.diag([self.ms, self.mu])
-        C = np.array([[self.cs, -self.cs], [-self.cs, self.cs]])
-        K = np.array([[self.ks, -self.ks], [-self.ks, self.ks + self.kt]])
-        F = np.array([[0.0], [self.kt]])
-        return M, C, K, F
-
     coordinates = ("zs", "zu")
     """Names of the coordinates ``z`` (body and wheel displacement, m)."""
     inputs = ("q",)
     """Name of the road input (m)."""
     outputs = QUARTER_CAR_OUTPUTS
-    """Names of the outputs, in the row order of :meth:`output_matrices`."""
-    input_offsets = (0.0,)
-    """Where the road input acts, m behind the front axle (one wheel: 0)."""
+    """Names of the outputs: ``body_displacement`` (m), ``body_acceleration`` (m/s^2),
+    ``travel`` = zs - zu (m, positive in extension) and ``tire_force`` = kt (q - zu) (N, the
+    dynamic tyre load, positive in compression)."""
+    output_units = ("m", "m/s^2", "m", "N")
+    design_parameters = ("ks", "cs")
+    """The parameters a ``designs`` array replaces by default: the suspension spring and damper."""
+    positive_fields = (("ms", "kg"), ("mu", "kg"), ("ks", "N/m"), ("kt", "N/m"))
+    non_negative_fields = (("cs", "N s/m"),)
 
-    def output_matrices(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-        """Outputs as ``y = S0 z + S1 z' + S2 z'' + D q``, rows in ``QUARTER_CAR_OUTPUTS`` order.
+    def tuned_elements(self) -> tuple[tuple[str, str, float, str], ...]:
+        """The suspension spring, its damper, the body mass it carries (kg) and its band."""
+        return (("ks", "cs", self.ms, "ride"),)
 
-        Returns
-        -------
-        S0, S1, S2 : ndarray, shape (4, 2)
-            Weights of the displacements, velocities and accelerations of ``(zs, zu)``.
-        D : ndarray, shape (4, 1)
-            Direct weight of the road height ``q`` (N/m in the tyre-force row).
+    def second_order(self, p) -> dict[str, np.ndarray]:
+        """Matrices of ``N`` quarter-cars at once, for ``z = (zs, zu)`` and the input ``q``.
+
+        ``p`` maps each parameter to an array of ``N`` values. The equations::
+
+            M = diag(ms, mu),   C = [[cs, -cs], [-cs, cs]],   K = [[ks, -ks], [-ks, ks + kt]],
+            F = [[0], [kt]]     (the force on each mass per metre of road height, N/m)
+
+        and the outputs ``zs``, ``zs''``, ``zs - zu`` and ``kt (q - zu)``.
         """
-        S0 = np.array([[1.0, 0.0], [0.0, 0.0], [1.0, -1.0], [0.0, -self.kt]])
-        S1 = np.zeros((4, 2))
-        S2 = np.array([[0.0, 0.0], [1.0, 0.0], [0.0, 0.0], [0.0, 0.0]])
-        D = np.array([[0.0], [0.0], [0.0], [self.kt]])
-        return S0, S1, S2, D
-
-    def state_space(self) -> StateSpace:
-        """First-order model with state ``(zs, zu, zs', zu')`` and input ``q`` (m).
-
-        Outputs: ``body_displacement`` (m), ``body_acceleration`` (m/s^2),
-        ``travel`` = zs - zu (m, positive in extension) and ``tire_force`` = kt (q - zu)
-        (N, the dynamic tyre load, positive in compression).
-        """
-        M, C, K, F = self.matrices()
-        A, B = second_order_to_state_space(M, C, K, F)
-        C_out = np.array(
-            [
-                [1.0, 0.0, 0.0, 0.0],
-                A[2],
-                [1.0, -1.0, 0.0, 0.0],
-                [0.0, -self.kt, 0.0, 0.0],
-            ]
-        )
-        D_out = np.array([[0.0], B[2, :], [0.0], [self.kt]]).reshape(4, 1)
-        return StateSpace(
-            A=A,
-            B=B,
-            C=C_out,
-            D=D_out,
-            states=("zs", "zu", "zs_dot", "zu_dot"),
-            inputs=("q",),
-            outputs=QUARTER_CAR_OUTPUTS,
-        )
-
-    def natural_frequencies(self) -> np.ndarray:
-        """Undamped natural frequencies in Hz (not rad/s), ascending: body, then wheel hop."""
-        M, _, K, _ = self.matrices()
-        return undamped_modes(M, K)[0]
-
-    def mode_shapes(self) -> np.ndarray:
-        """Undamped mode shapes: column ``i`` is ``(zs, zu)`` of mode ``i``, largest entry +1."""
-        M, _, K, _ = self.matrices()
-        return undamped_modes(M, K)[1]
-
-    def damping_ratios(self) -> np.ndarray:
-        """Damping ratio of the body and the wheel-hop mode (dimensionless), in that order."""
-        return damped_modes(self.state_space().A)[1]
-
-    def frequency_response(self, frequencies_hz, output: str = "body_acceleration") -> np.ndarray:
-        """Complex response of ``output`` to a unit road height at each frequency.
-
-        Parameters
-        ----------
-        frequencies_hz : array_like
-            Frequencies in Hz.
-        output : str
-            One of ``body_displacement`` (m/m), ``body_acceleration`` (m/s^2 per m),
-            ``travel`` (m/m) or ``tire_force`` (N/m).
-
-        Returns
-        -------
-        ndarray of complex
-            ``H(j 2 pi f)``, one value per frequency; ``abs`` of the body-displacement response is
-            the transmissibility.
-        """
-        system = self.state_space()
-        row = system.output_index(output)
-        frequencies = check.finite_array("frequencies_hz", frequencies_hz)
-        return frequency_response(system, frequencies.ravel())[:, row, 0].reshape(frequencies.shape)
+        N = p["ms"].size
+        M = np.zeros((N, 2, 2))
+        M[:, 0, 0], M[:, 1, 1] = p["ms"], p["mu"]
+        C = np.zeros((N, 2, 2))
+        C[:, 0, 0], C[:, 0, 1], C[:, 1, 0], C[:, 1, 1] = p["cs"], -p["cs"], -p["cs"], p["cs"]
+        K = np.zeros((N, 2, 2))
+        K[:, 0, 0], K[:, 0, 1], K[:, 1, 0] = p["ks"], -p["ks"], -p["ks"]
+        K[:, 1, 1] = p["ks"] + p["kt"]
+        F = np.zeros((N, 2, 1))
+        F[:, 1, 0] = p["kt"]
+        S0 = np.zeros((N, 4, 2))
+        S0[:, 0, 0] = 1.0  # body_displacement = zs
+        S0[:, 2] = (1.0, -1.0)  # travel = zs - zu
+        S0[:, 3, 1] = -p["kt"]  # tire_force = kt (q - zu)
+        S2 = np.zeros((N, 4, 2))
+        S2[:, 1, 0] = 1.0  # body_acceleration = zs''
+        D = np.zeros((N, 4, 1))
+        D[:, 3, 0] = p["kt"]
+        return {"M": M, "C": C, "K": K, "F": F, "S0": S0, "S1": np.zeros((N, 4, 2)), "S2": S2,
+                "D": D, "input_offsets": np.zeros((N, 1))}
 
     def transmissibility(self, frequencies_hz) -> np.ndarray:
         """Body displacement amplitude per unit road amplitude, |zs / q| (dimensionless)."""
-        return np.abs(self.frequency_response(frequencies_hz, "body_displacement"))
+        return np.abs(self.frequency_response(frequencies_hz, output="body_displacement"))

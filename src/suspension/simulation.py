@@ -1,11 +1,12 @@
 """Time-domain simulation of a car driving over a road, by three independent methods.
 
-The car is the linear system ``x' = A x + B q(t)``, ``y = C x + D q(t)`` of its
-:meth:`state_space` (state ``x = (z, z')``, road heights ``q`` under the tyres). The road height
-is evaluated at any time ``t`` -- the paper's GenerateRoadSignalAtTime -- as ``q1(t) = h(v t)``
-under the front tyre and, for a half-car, ``q2(t) = q1(t - (a + b) / v)`` under the rear one.
-The rear tyre starts ``a + b`` metres behind the front one, on the part of the profile with
-negative ``x`` (a harmonic road extends both ways).
+The car is the linear system ``x' = A x + B q(t)``, ``y = C x + D q(t)`` of its vehicle
+description (:meth:`suspension.vehicle.LinearVehicle.state_space_arrays`; state ``x = (z, z')``,
+road heights ``q`` under the tyres). The road height is evaluated at any time ``t`` -- the
+paper's GenerateRoadSignalAtTime -- as ``q1(t) = h(v t)`` under the front tyre and
+``q_k(t) = q1(t - offset_k / v)`` under a tyre ``offset_k`` metres behind it (for a half-car
+the rear one, ``a + b`` behind). The rear tyre starts behind the front one, on the part of the
+profile with negative ``x`` (a harmonic road extends both ways).
 
 Methods
 -------
@@ -44,18 +45,14 @@ import scipy.integrate
 import scipy.linalg
 
 from suspension import _validation as check
-from suspension.comfort import wk_filter
-from suspension.half_car import HalfCar, check_designs
+from suspension.comfort import check_weighting, max_dt, wk_filter, wk_outputs
 from suspension.integrate import solve_rk45
-from suspension.linear import second_order_to_state_space
-from suspension.quarter_car import QuarterCar
+from suspension.vehicle import as_vehicle
 
 __all__ = ["SimulationResult", "simulate", "foh_discretization", "METHODS"]
 
 METHODS = ("rk45", "scipy", "exact")
 """Simulation methods accepted by :func:`simulate`."""
-
-_WK_MAX_DT = 0.04  # the digital Wk filter needs a Nyquist frequency above 12.5 Hz
 
 
 @dataclass(frozen=True)
@@ -74,8 +71,9 @@ class SimulationResult:
         m/s, rad/s.
     outputs : mapping of str to ndarray
         Each named output, shape (T,) or (N, T), in its own unit (m, rad, m/s^2, rad/s^2, N).
-    road : ndarray, shape (T, m)
-        Road heights under the tyres (front[, rear]) at the sample times, m.
+    road : ndarray, shape (T, m) or (N, T, m)
+        Road heights under the tyres (front[, rear]) at the sample times, m (per design only
+        when the designs place their tyres differently, e.g. different wheelbases).
     state_names : tuple of str
         Names of the state components.
     method : str
@@ -133,50 +131,21 @@ class SimulationResult:
 # ------------------------------------------------------------------------ model assembly
 
 
-def _models(car, designs):
-    """Batched ``A, B, C, D`` (leading axis: design) and the names of the car."""
-    if isinstance(car, QuarterCar):
-        if designs is not None:
-            raise ValueError(
-                "designs (rows of k3, k4, c1, c2) only apply to a HalfCar; for a QuarterCar "
-                "use car.replace(...) per design"
-            )
-        system = car.state_space()
-        return (system.A[None], system.B[None], system.C[None], system.D[None],
-                system.states, system.outputs)
-    if not isinstance(car, HalfCar):
-        raise ValueError(f"car must be a QuarterCar or a HalfCar, got {type(car).__name__}")
-    system = car.state_space()
-    rows = car.design[None, :] if designs is None else check_designs(designs)
-    M, C, K, F = car.design_matrices(rows)
-    S0, S1, S2, D = car.output_matrices()
-    n = M.shape[0]
-    A = np.empty((rows.shape[0], 2 * n, 2 * n))
-    B = np.empty((rows.shape[0], 2 * n, F.shape[1]))
-    for i in range(rows.shape[0]):
-        A[i], B[i] = second_order_to_state_space(M, C[i], K[i], F)
-    C_out = np.concatenate([np.broadcast_to(S0, (rows.shape[0],) + S0.shape),
-                            np.broadcast_to(S1, (rows.shape[0],) + S1.shape)], axis=2)
-    C_out = C_out + S2 @ A[:, n:, :]
-    D_out = D + S2 @ B[:, n:, :]
-    return A, B, C_out, D_out, system.states, system.outputs
+def _road_function(road, velocity: float, delays: np.ndarray):
+    """``q(t)``: the road heights under the tyres, delayed by ``delays`` (s, shape (m,)).
 
-
-def _road_function(car, road, velocity):
-    """``q(t)``: the road heights under the tyres at times ``t`` (array), shape (len(t), m)."""
-    if not hasattr(road, "at_time"):
+    The returned function maps times ``t`` (array, s) to heights of shape (len(t), m), m.
+    """
+    if not callable(getattr(road, "at_time", None)):
         raise ValueError(
-            f"road must have an at_time(t, velocity) method (a HarmonicRoad or a RandomRoad), "
-            f"got {type(road).__name__}"
+            "road must have an at_time(t, velocity) method giving the height (m) under the front "
+            f"tyre at times t (s), as every road of suspension.road has; got {type(road).__name__}"
         )
-    if isinstance(car, QuarterCar):
-        return lambda t: np.asarray(road.at_time(t, velocity), dtype=float).reshape(-1, 1)
-    delay = (car.a + car.b) / velocity
 
     def heights(t):
         t = np.asarray(t, dtype=float)
-        both = np.asarray(road.at_time(np.concatenate([t, t - delay]), velocity), dtype=float)
-        return both.reshape(2, t.size).T
+        times = np.concatenate([t - delay for delay in delays])
+        return np.asarray(road.at_time(times, velocity), dtype=float).reshape(len(delays), t.size).T
 
     return heights
 
@@ -218,12 +187,15 @@ def foh_discretization(A, B, dt: float):
 
 
 def _exact_states(A, B, q, dt):
-    """States of every design at every sample, shape (N, T, n), by the FOH recursion."""
+    """States of every design at every sample, shape (N, T, n), by the FOH recursion.
+
+    ``q`` holds the road heights, shape (N or 1, T, m).
+    """
     Phi, G0, G1 = foh_discretization(A, B, dt)
     N, n = A.shape[0], A.shape[1]
-    T = q.shape[0]
+    T = q.shape[1]
     # The road's contribution to every step, for every design at once: (N, T - 1, n).
-    drive = q[:-1] @ np.swapaxes(G0, 1, 2) + q[1:] @ np.swapaxes(G1, 1, 2)
+    drive = q[:, :-1] @ np.swapaxes(G0, 1, 2) + q[:, 1:] @ np.swapaxes(G1, 1, 2)
     states = np.empty((N, T, n))
     states[:, 0] = 0.0
     x = np.zeros((N, 1, n))
@@ -236,15 +208,18 @@ def _exact_states(A, B, q, dt):
 
 
 def _integrate_states(method, A, B, heights, t, rtol, atol, max_step=np.inf):
-    """States of every design by an adaptive integrator, one design after another."""
+    """States of every design by an adaptive integrator, one design after another.
+
+    ``heights`` holds one road function per design (or one shared by all).
+    """
     N, n = A.shape[0], A.shape[1]
     states = np.empty((N, t.size, n))
     cost = {"nfev": 0, "n_accepted": 0, "n_rejected": 0} if method == "rk45" else {"nfev": 0}
     for i in range(N):
-        Ai, Bi = A[i], B[i]
+        Ai, Bi, road_i = A[i], B[i], heights[i % len(heights)]
 
-        def rhs(time, x, Ai=Ai, Bi=Bi):
-            return Ai @ x + Bi @ heights(np.array([time]))[0]
+        def rhs(time, x, Ai=Ai, Bi=Bi, road_i=road_i):
+            return Ai @ x + Bi @ road_i(np.array([time]))[0]
 
         if method == "rk45":
             solution = solve_rk45(rhs, (t[0], t[-1]), np.zeros(n), t_eval=t, rtol=rtol, atol=atol,
@@ -265,6 +240,18 @@ def _integrate_states(method, A, B, heights, t, rtol, atol, max_step=np.inf):
     return states, cost
 
 
+def _check_outputs(outputs, available) -> tuple[str, ...]:
+    if outputs is None:
+        return tuple(available)
+    names = (outputs,) if isinstance(outputs, str) else tuple(outputs)
+    for name in names:
+        if name not in available:
+            raise ValueError(f"outputs must be chosen from {list(available)}, got {name!r}")
+    if not names:
+        raise ValueError("outputs must name at least one output")
+    return names
+
+
 # ------------------------------------------------------------------------------ simulate
 
 
@@ -279,16 +266,22 @@ def simulate(
     atol: float = 1e-9,
     designs=None,
     max_step: float = np.inf,
+    *,
+    outputs=None,
+    weighting=None,
+    wheelbase_delay: bool = True,
+    parameters=None,
 ) -> SimulationResult:
     """Drive a car over a road from rest and record its outputs.
 
     Parameters
     ----------
-    car : QuarterCar or HalfCar
-        The model. A QuarterCar has one input, the road under its tyre (the front one).
-    road : HarmonicRoad or RandomRoad
+    car : vehicle model or LinearVehicle
+        The model (``QuarterCar``, ``HalfCar``, ``SeatedHalfCar``, or a description). A
+        QuarterCar has one input, the road under its tyre (the front one).
+    road : road with at_time(t, velocity)
         Anything with ``at_time(t, velocity)`` giving the road height (m) under the front tyre
-        at times ``t`` (s).
+        at times ``t`` (s): every road of :mod:`suspension.road`.
     velocity : float or None
         Forward speed, m/s (> 0); ``None`` uses ``road.velocity`` (a RandomRoad has one).
     duration : float
@@ -303,25 +296,36 @@ def simulate(
     rtol, atol : float
         Relative and absolute tolerances of the adaptive methods (``atol`` in state units: m,
         rad, m/s, rad/s); ignored by ``"exact"``.
-    designs : array_like, shape (N, 4), optional
-        ``(k3, k4, c1, c2)`` rows (N/m, N/m, N s/m, N s/m) replacing those parameters of a
-        HalfCar. ``"exact"`` runs them all together (vectorized recursion); ``"rk45"`` and
-        ``"scipy"`` run them one after another.
+    designs : array_like, shape (N, P), optional
+        Rows of ``parameters`` values replacing those of the car (by default ``(k3, k4, c1,
+        c2)`` in N/m, N/m, N s/m, N s/m for a half-car). ``"exact"`` runs them all together
+        (vectorized recursion); ``"rk45"`` and ``"scipy"`` run them one after another.
     max_step : float
         Largest step of the adaptive methods, s (default unlimited); ignored by ``"exact"``.
         Set it below the duration of an isolated event, such as a single bump met after a flat
         stretch: starting from rest on a flat road the error estimate is zero, the step grows
         tenfold per step, and without a limit the integrator can step over the bump entirely.
+    outputs : sequence of str, optional, keyword-only
+        Outputs to record (car outputs and weighted ones); by default all.
+    weighting : mapping, optional, keyword-only
+        Weighted outputs ``{name: (base_output, comfort.Weighting)}``, filtered by the digital
+        weighting filter (:func:`suspension.comfort.wk_filter`). By default the ISO 2631-1 Wk
+        version ``name_wk`` of each of the car's comfort outputs (``body_acceleration_wk``, and
+        ``seat_acceleration_wk`` for a car with a seat) when ``dt`` is below
+        :func:`suspension.comfort.max_dt` (0.04 s); ``{}`` for none.
+    wheelbase_delay : bool, keyword-only
+        Delay the inputs behind the front one by ``offset / velocity`` (default) or feed all
+        tyres in phase.
+    parameters : sequence of str, optional, keyword-only
+        Names of the columns of ``designs`` (any parameters of the car).
 
     Returns
     -------
     SimulationResult
-        ``t``, ``states`` and the outputs of ``car.state_space()`` (for a HalfCar:
-        ``body_displacement``, ``pitch``, ``body_acceleration``, ``pitch_acceleration``,
-        ``travel_front``, ``travel_rear``, ``tire_force_front``, ``tire_force_rear``; for a
-        QuarterCar: ``body_displacement``, ``body_acceleration``, ``travel``, ``tire_force``),
-        plus ``body_acceleration_wk``, the body acceleration through the digital ISO 2631-1 Wk
-        filter (:func:`suspension.comfort.wk_filter`), when ``dt < 0.04 s``.
+        ``t``, ``states`` and the outputs (for a HalfCar: ``body_displacement``, ``pitch``,
+        ``body_acceleration``, ``pitch_acceleration``, ``travel_front``, ``travel_rear``,
+        ``tire_force_front``, ``tire_force_rear``; for a QuarterCar: ``body_displacement``,
+        ``body_acceleration``, ``travel``, ``tire_force``), plus the weighted ones.
     """
     if velocity is None:
         velocity = getattr(road, "velocity", None)
@@ -339,10 +343,17 @@ def simulate(
     if max_step != np.inf:
         max_step = check.positive("max_step", max_step, "s")
 
-    A, B, C_out, D_out, state_names, output_names = _models(car, designs)
-    heights = _road_function(car, road, velocity)
+    vehicle = as_vehicle(car, designs, parameters)
+    if weighting is None:
+        weighting = wk_outputs(vehicle.comfort_outputs) if dt < max_dt() else {}
+    extra = check_weighting(weighting, vehicle.outputs, time_domain=True)
+    names = _check_outputs(outputs, vehicle.outputs + tuple(extra))
+    A, B, C_out, D_out = vehicle.state_space_arrays()
+    delays = vehicle.delays(velocity, wheelbase_delay)
+    shared = bool(np.all(delays == delays[:1]))
+    heights = [_road_function(road, velocity, row) for row in (delays[:1] if shared else delays)]
     t = dt * np.arange(int(np.floor(duration / dt + 1e-9)) + 1)
-    q = heights(t)
+    q = np.stack([road_of(t) for road_of in heights])  # (N or 1, T, m)
 
     if method == "exact":
         states = _exact_states(A, B, q, dt)
@@ -352,12 +363,14 @@ def simulate(
 
     # y = C x + D q for every design and time: (N, T, p).
     values = states @ np.swapaxes(C_out, 1, 2) + q @ np.swapaxes(D_out, 1, 2)
-    outputs = {name: values[:, :, r] for r, name in enumerate(output_names)}
-    if dt < _WK_MAX_DT:
-        outputs["body_acceleration_wk"] = wk_filter(outputs["body_acceleration"], dt)
-    if designs is None:
+    series = {name: values[:, :, r] for r, name in enumerate(vehicle.outputs)}
+    for name, (base, weight) in extra.items():
+        series[name] = wk_filter(series[base], dt, weight)
+    outputs = {name: series[name] for name in names}
+    if not vehicle.batched:
         states = states[0]
         outputs = {name: series[0] for name, series in outputs.items()}
+    q = q[0] if shared else q
     for array in (t, states, q, *outputs.values()):
         array.setflags(write=False)
     return SimulationResult(
@@ -365,7 +378,7 @@ def simulate(
         states=states,
         outputs=MappingProxyType(outputs),
         road=q,
-        state_names=tuple(state_names),
+        state_names=vehicle.states,
         method=method,
         cost=MappingProxyType(cost),
     )

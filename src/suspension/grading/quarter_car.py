@@ -158,12 +158,12 @@ register(
                 "The frequency is given in Hz: use omega = 2*pi*f in (K - omega^2 M + j omega C).",
             ),
             Mistake(
-                lambda value, car, f: float(np.abs(car.frequency_response(f, "travel"))),
+                lambda value, car, f: float(np.abs(car.frequency_response(f, output="travel"))),
                 "That is the suspension travel zs - zu; the task asks for the body zs.",
             ),
             Mistake(
                 lambda value, car, f: float(
-                    np.abs(car.frequency_response(f, "body_displacement")) ** 2
+                    np.abs(car.frequency_response(f, output="body_displacement")) ** 2
                 ),
                 "You returned |zs/q| squared: take np.abs of the complex amplitude only.",
             ),
