@@ -325,3 +325,73 @@ def test_step_size_too_small_raises():
     # dy/dt = y^2 blows up at t = 1: the step size collapses before t_end.
     with pytest.raises(integrate.IntegrationError, match="round-off level"):
         solve_rk45(lambda t, y: y**2, (0.0, 2.0), [1.0])
+
+
+# --------------------------------------------------------------------------- tableau and callback
+
+
+HEUN_EULER = integrate.ButcherTableau(
+    name="heun-euler", C=[0.0, 1.0], A=[[0.0, 0.0], [1.0, 0.0]], B=[0.5, 0.5], order=2,
+    E=[-0.5, 0.5], error_order=1,
+)
+"""Heun's method with explicit Euler embedded: order 2(1), not FSAL, no dense output."""
+
+BOGACKI_SHAMPINE = integrate.ButcherTableau(
+    name="bs32", C=[0.0, 0.5, 0.75, 1.0],
+    A=[[0, 0, 0, 0], [0.5, 0, 0, 0], [0, 0.75, 0, 0], [2 / 9, 1 / 3, 4 / 9, 0]],
+    B=[2 / 9, 1 / 3, 4 / 9, 0.0], order=3,
+    E=[2 / 9 - 7 / 24, 1 / 3 - 1 / 4, 4 / 9 - 1 / 3, -1 / 8], error_order=2, fsal=True,
+)
+"""The Bogacki-Shampine 3(2) pair (scipy's RK23), FSAL."""
+
+
+def decay(t, y):
+    return -y
+
+
+def test_callback_sees_every_attempt_of_the_package_loop():
+    attempts = []
+    solution = integrate.solve_rk45(lambda t, y: np.array([y[1], -40.0 * y[0]]), (0.0, 3.0),
+                                    [1.0, 0.0], rtol=1e-8, atol=1e-10, callback=attempts.append)
+    accepted = [a for a in attempts if a.accepted]
+    rejected = [a for a in attempts if not a.accepted]
+    assert len(accepted) == solution.n_accepted and len(rejected) == solution.n_rejected > 0
+    np.testing.assert_array_equal([a.h for a in accepted], solution.step_sizes)
+    assert all(a.error_norm <= 1.0 for a in accepted) and all(a.error_norm > 1 for a in rejected)
+    np.testing.assert_array_equal(accepted[-1].y_new, solution.y[-1])
+    assert accepted[0].t == 0.0 and accepted[-1].t + accepted[-1].h == 3.0
+
+
+@pytest.mark.parametrize("tableau, calls_per_attempt", [(HEUN_EULER, 1), (BOGACKI_SHAMPINE, 3)])
+def test_other_embedded_pairs_meet_the_tolerance(tableau, calls_per_attempt):
+    solution = integrate.solve_rk45(decay, (0.0, 2.0), [1.0], rtol=1e-6, atol=1e-9,
+                                    tableau=tableau)
+    np.testing.assert_allclose(solution.y[:, 0], np.exp(-solution.t), rtol=1e-4)
+    assert solution.method == tableau.name
+    attempts = solution.n_accepted + solution.n_rejected
+    # f(t0), one call in initial_step, then the s - 1 new stages of every attempt; a pair that
+    # is not FSAL also evaluates f at the start of each step after the first.
+    restarts = 0 if tableau.fsal else solution.n_accepted - 1
+    assert solution.nfev == 2 + calls_per_attempt * attempts + restarts
+
+
+def test_the_default_tableau_is_dormand_prince():
+    fun = lambda t, y: np.array([y[1], -40.0 * y[0]])  # noqa: E731
+    default = integrate.solve_rk45(fun, (0.0, 1.0), [1.0, 0.0])
+    explicit = integrate.solve_rk45(fun, (0.0, 1.0), [1.0, 0.0], tableau=integrate.DORMAND_PRINCE)
+    np.testing.assert_array_equal(default.y, explicit.y)
+    assert default.method == "rk45"
+
+
+@pytest.mark.parametrize(
+    "kwargs, message",
+    [
+        ({"tableau": integrate.RK4}, "has no embedded error estimate"),
+        ({"tableau": HEUN_EULER, "t_eval": [0.5]}, "has no dense output"),
+        ({"tableau": "dopri5"}, "tableau must be a ButcherTableau"),
+        ({"callback": 3}, "callback must be a callable"),
+    ],
+)
+def test_bad_tableau_or_callback(kwargs, message):
+    with pytest.raises(ValueError, match=message):
+        integrate.solve_rk45(decay, (0.0, 1.0), [1.0], **kwargs)

@@ -320,14 +320,14 @@ def test_roughness_given_as_a_value_or_lowercase():
 def test_bump_closed_form_values():
     from suspension.road import BumpRoad
 
-    bump = BumpRoad(height=0.05, length=2.0, start=3.0)
+    bump = BumpRoad(peak=0.05, length=2.0, start=3.0)
     x = np.array([-1.0, 2.999, 3.0, 3.5, 4.0, 4.5, 5.0, 5.001, 9.0])
     _, h = bump.profile(x)
     expected = [0.0, 0.0, 0.0, 0.025 * (1 - math.cos(math.pi / 2)), 0.05,
                 0.025 * (1 - math.cos(3 * math.pi / 2)), 0.0, 0.0, 0.0]
     np.testing.assert_allclose(h, expected, rtol=0, atol=1e-15)
     assert bump.profile(4.0)[1] == pytest.approx(0.05, abs=1e-15)  # the peak, at the middle
-    assert h.max() == pytest.approx(bump.height)
+    assert h.max() == pytest.approx(bump.peak)
     # slope: height pi / length at a quarter of the bump, zero at the peak
     assert bump.slope(3.5) == pytest.approx(math.pi * 0.05 / 2.0)
     assert bump.slope(4.0) == pytest.approx(0.0, abs=1e-15)
@@ -382,13 +382,13 @@ def test_bump_rear_wheel_is_delayed_by_wheelbase_over_velocity():
 @pytest.mark.parametrize(
     ("kwargs", "message"),
     [
-        (dict(height=0.0, length=1.0), "height must be positive"),
-        (dict(height=-0.05, length=1.0), "height must be positive"),
-        (dict(height=0.05, length=0.0), "length must be positive"),
-        (dict(height=0.05, length=float("inf")), "length must be a finite number"),
-        (dict(height="5 cm", length=1.0), "height must be a real number"),
-        (dict(height=0.05, length=1.0, start=float("nan")), "start must be a finite number"),
-        (dict(height=0.05, length=1.0, start=None), "start must be a real number"),
+        (dict(peak=0.0, length=1.0), "peak must be positive"),
+        (dict(peak=-0.05, length=1.0), "peak must be positive"),
+        (dict(peak=0.05, length=0.0), "length must be positive"),
+        (dict(peak=0.05, length=float("inf")), "length must be a finite number"),
+        (dict(peak="5 cm", length=1.0), "peak must be a real number"),
+        (dict(peak=0.05, length=1.0, start=float("nan")), "start must be a finite number"),
+        (dict(peak=0.05, length=1.0, start=None), "start must be a real number"),
     ],
 )
 def test_bump_rejects_bad_parameters(kwargs, message):
@@ -415,7 +415,7 @@ def test_bump_rejects_bad_calls():
     with pytest.raises(ValueError, match="x must be an array of real numbers"):
         bump.profile("far")
     with pytest.raises(dataclasses.FrozenInstanceError):
-        bump.height = 0.1
+        bump.peak = 0.1
 
 
 def test_bump_response_agrees_with_lsim():
@@ -440,3 +440,33 @@ def test_bump_response_agrees_with_lsim():
     # without max_step the adaptive integrator, at rest on the flat, steps over the bump
     blind = simulate(car, BumpRoad(0.05, 1.0, start=10.0), velocity, 4.0, 1e-3, method="scipy")
     assert np.max(np.abs(blind["body_displacement"])) < 1e-3 * peak
+
+
+# --------------------------------------------------------------------------- the Road interface
+
+
+def test_every_road_honours_the_road_protocol():
+    from suspension.road import BumpRoad, HarmonicProfile, Road
+
+    bump = BumpRoad(peak=0.05, length=1.0, start=0.5)
+    sine = HarmonicRoad([0.5], [0.01], [0.3])
+    random_road = RandomRoad(length=100.0, step=0.1)
+    for road in (bump, sine, random_road):
+        assert isinstance(road, Road)
+        x = np.linspace(-1.0, 3.0, 41)
+        # height(x) is the profile at distances, at_time the same profile under a moving tyre.
+        np.testing.assert_array_equal(road.height(x), road.profile(x)[1])
+        np.testing.assert_allclose(road.at_time(x / 8.0, 8.0, 0.1), road.height(x - 0.8),
+                                   rtol=1e-12, atol=1e-15)
+    assert isinstance(sine, HarmonicProfile) and isinstance(random_road, HarmonicProfile)
+    assert not isinstance(bump, HarmonicProfile)
+    assert bump.height(1.0) == pytest.approx(0.05)  # the top, in the middle of the bump
+    assert not isinstance(3.0, Road)
+
+
+def test_a_bump_is_refused_by_the_frequency_domain_with_what_a_road_must_provide():
+    from suspension import QuarterCar, rms_response
+    from suspension.road import BumpRoad
+
+    with pytest.raises(ValueError, match=r"road must provide complex_amplitudes\(\)"):
+        rms_response(QuarterCar(), BumpRoad(peak=0.05, length=1.0), 10.0)

@@ -15,7 +15,7 @@ from suspension.simulation import simulate
 
 def Bump():
     """A (1 - cos) bump 5 cm high and 1 m long, 2 m ahead of the front tyre."""
-    return BumpRoad(height=0.05, length=1.0, start=2.0)
+    return BumpRoad(peak=0.05, length=1.0, start=2.0)
 
 
 @pytest.fixture(scope="module")

@@ -41,6 +41,7 @@ from suspension import _validation as check
 __all__ = [
     "ButcherTableau",
     "Solution",
+    "Attempt",
     "IntegrationError",
     "EULER",
     "RK4",
@@ -241,6 +242,34 @@ class Solution:
     n_rejected: int
     step_sizes: np.ndarray
     method: str
+
+
+@dataclass(frozen=True)
+class Attempt:
+    """One attempted step of the adaptive loop, accepted or rejected (what a callback receives).
+
+    Attributes
+    ----------
+    t : float
+        Time at the start of the step, s.
+    h : float
+        Size of the attempted step, s.
+    y : ndarray, shape (n,)
+        State at ``t``.
+    y_new : ndarray, shape (n,)
+        The proposed state at ``t + h``.
+    error_norm : float
+        Scaled RMS norm of the local error estimate (:func:`error_norm`); accepted if <= 1.
+    accepted : bool
+        Whether the step was accepted.
+    """
+
+    t: float
+    h: float
+    y: np.ndarray
+    y_new: np.ndarray
+    error_norm: float
+    accepted: bool
 
 
 # --------------------------------------------------------------------------------------------
@@ -501,14 +530,18 @@ def solve_rk45(
     atol=1e-9,
     max_step: float = np.inf,
     first_step: float | None = None,
+    *,
+    tableau: ButcherTableau = DORMAND_PRINCE,
+    callback: Callable[[Attempt], object] | None = None,
 ) -> Solution:
-    """Integrate ``dy/dt = fun(t, y)`` with the adaptive Dormand-Prince 5(4) method.
+    """Integrate ``dy/dt = fun(t, y)`` with an adaptive embedded Runge-Kutta pair.
 
-    Each step is accepted when the scaled RMS norm of the embedded error estimate is at most 1
-    (tolerance ``atol + rtol * |y|`` per component); the next step size follows from
-    :func:`step_factor` (safety 0.9, change limited to 0.2 ... 10, no growth right after a
-    rejection). The solution is propagated with the fifth-order formula (local extrapolation)
-    and evaluated at ``t_eval`` by the fourth-order continuous extension.
+    By default the Dormand-Prince 5(4) pair. Each step is accepted when the scaled RMS norm of
+    the embedded error estimate is at most 1 (tolerance ``atol + rtol * |y|`` per component);
+    the next step size follows from :func:`step_factor` (safety 0.9, change limited to
+    0.2 ... 10, no growth right after a rejection). The solution is propagated with the
+    higher-order formula (local extrapolation) and evaluated at ``t_eval`` by the tableau's
+    continuous extension (fourth order for Dormand-Prince).
 
     Parameters
     ----------
@@ -529,6 +562,12 @@ def solve_rk45(
         Largest allowed step, s (default unlimited).
     first_step : float, optional
         Size of the first step, s; default chosen by :func:`initial_step`.
+    tableau : ButcherTableau, keyword-only
+        An embedded pair (with error weights ``E`` and ``error_order``; with a dense-output
+        matrix ``P`` if ``t_eval`` is given). Default :data:`DORMAND_PRINCE`.
+    callback : callable, optional, keyword-only
+        Called as ``callback(attempt)`` with an :class:`Attempt` after every attempted step,
+        accepted or rejected: the hook to record or plot what the controller does.
 
     Returns
     -------
@@ -554,7 +593,9 @@ def solve_rk45(
         max_step = check.positive("max_step", max_step, "s")
     if t_eval is not None:
         t_eval = _check_t_eval(t_eval, t0, t1)
-    tableau = DORMAND_PRINCE
+    _check_adaptive_tableau(tableau, dense=t_eval is not None)
+    if callback is not None and not callable(callback):
+        raise ValueError(f"callback must be a callable callback(attempt) or None, got {callback!r}")
     counted = _CountedFunction(fun, y.size)
 
     f = counted(t0, y)
@@ -573,7 +614,10 @@ def solve_rk45(
     next_eval = 0
     steps: list[float] = []
     n_rejected = 0
+    # --- the adaptive loop
     while t < t1:
+        if f is None:
+            f = counted(t, y)  # not FSAL: the first stage of this step costs an evaluation
         min_step = 10.0 * abs(np.nextafter(t, np.inf) - t)
         h_abs = min(max(h_abs, min_step), max_step)
         rejected = False
@@ -586,13 +630,17 @@ def solve_rk45(
             h = t_new - t
             y_new, K = rk_step(counted, t, y, f, h, tableau)
             norm = error_norm(error_estimate(K, h, tableau), y, y_new, rtol, atol)
+            if callback is not None:
+                callback(Attempt(t=t, h=h, y=y, y_new=y_new, error_norm=norm,
+                                 accepted=norm <= 1.0))
             if norm <= 1.0:
                 factor = step_factor(norm, tableau.error_order)
-                h_abs = h * (min(1.0, factor) if rejected else factor)
+                h_abs = h * (min(1.0, factor) if rejected else factor)  # no growth after a reject
                 break
-            h_abs = h * step_factor(norm, tableau.error_order)
+            h_abs = h * step_factor(norm, tableau.error_order)  # try again, smaller
             rejected = True
             n_rejected += 1
+        # --- end of the adaptive loop
         if t_eval is None:
             out_t.append(np.array([t_new]))
             out_y.append(y_new[None, :])
@@ -604,8 +652,25 @@ def solve_rk45(
                 out_y.append(dense_output(y, K, h, (here - t) / h, tableau))
                 next_eval = stop
         steps.append(h)
-        t, y, f = t_new, y_new, K[-1]
+        t, y = t_new, y_new
+        f = K[-1] if tableau.fsal else None  # FSAL: the last stage is f(t_new, y_new)
 
     times = np.concatenate(out_t) if out_t else np.empty(0)
     states = np.concatenate(out_y) if out_y else np.empty((0, y.size))
-    return _frozen_solution(times, states, counted.calls, len(steps), n_rejected, steps, "rk45")
+    return _frozen_solution(times, states, counted.calls, len(steps), n_rejected, steps,
+                            "rk45" if tableau is DORMAND_PRINCE else tableau.name)
+
+
+def _check_adaptive_tableau(tableau, dense: bool) -> None:
+    """``ValueError`` unless ``tableau`` is an embedded pair (with dense output if needed)."""
+    if not isinstance(tableau, ButcherTableau):
+        raise ValueError(f"tableau must be a ButcherTableau, got {type(tableau).__name__}")
+    if tableau.E is None or tableau.error_order is None:
+        raise ValueError(
+            f"tableau {tableau.name!r} has no embedded error estimate (E and error_order), "
+            "which an adaptive step needs"
+        )
+    if dense and tableau.P is None:
+        raise ValueError(
+            f"tableau {tableau.name!r} has no dense output (P), which t_eval needs"
+        )

@@ -7,7 +7,9 @@ one is a finite sum of harmonics::
 
 with wavenumbers ``n_i`` in cycles/m (the reciprocal of the wavelength), amplitudes ``A_i`` in m
 and phases ``phi_i`` in rad; the exception is :class:`BumpRoad`, a single (1 - cos) bump on a
-flat road. A car driving at speed ``v`` meets the wavenumber ``n`` at the temporal frequency
+flat road. Every road honours one interface, :class:`Road`: ``height(x)`` at distances,
+``at_time(t, velocity, delay)`` under a tyre, and -- where the road is a sum of harmonics --
+``complex_amplitudes()`` for the exact frequency-domain solution (:class:`HarmonicProfile`). A car driving at speed ``v`` meets the wavenumber ``n`` at the temporal frequency
 ``f = n v`` (Hz). The front tyre is at ``x = v t`` at time ``t``; the rear
 tyre, a wheelbase ``L`` behind, meets the same heights ``L / v`` seconds later.
 
@@ -29,6 +31,7 @@ import dataclasses
 import math
 import numbers
 from dataclasses import dataclass, field
+from typing import Protocol, runtime_checkable
 
 import numpy as np
 
@@ -57,6 +60,37 @@ AMPLITUDE_FORMULAS = ("iso8608", "agostinacchio")
 _CHUNK = 2**20
 # Largest number of harmonics a RandomRoad may hold (about 0.5 GB of arrays).
 _MAX_HARMONICS = 20_000_000
+
+
+@runtime_checkable
+class Road(Protocol):
+    """What every road provides: its height along the road and under a tyre in time.
+
+    The time-domain solver (:func:`suspension.simulate`) needs ``at_time``; plotting and the
+    exercises use ``height``. Every road in this module (and any object with these methods) is a
+    ``Road``: ``isinstance(road, Road)`` checks it.
+    """
+
+    def height(self, x) -> np.ndarray:
+        """Road height (m) at distances ``x`` (m) along the road; any shape, vectorized."""
+        ...
+
+    def slope(self, x) -> np.ndarray:
+        """Road slope ``dh/dx`` (dimensionless) at distances ``x`` (m)."""
+        ...
+
+    def at_time(self, t, velocity: float | None = None, delay: float = 0.0) -> np.ndarray:
+        """Road height (m) under a tyre at times ``t`` (s): ``h(velocity (t - delay))``."""
+        ...
+
+
+@runtime_checkable
+class HarmonicProfile(Road, Protocol):
+    """A road that is a finite sum of harmonics, which the frequency-domain solver needs."""
+
+    def complex_amplitudes(self) -> tuple[np.ndarray, np.ndarray]:
+        """Distinct wavenumbers (cycles/m) and complex amplitudes ``sum A_i exp(j phi_i)`` (m)."""
+        ...
 
 
 def _roughness_letter(value: object) -> str | None:
@@ -634,17 +668,17 @@ class RandomRoad:
 
 @dataclass(frozen=True)
 class BumpRoad:
-    """A single smooth bump on a flat road, ``h(x) = height/2 (1 - cos(2 pi (x - start)/length))``.
+    """A single smooth bump on a flat road, ``h(x) = peak/2 (1 - cos(2 pi (x - start)/length))``.
 
     The profile is that raised cosine for ``start <= x <= start + length`` and zero elsewhere.
     Height and slope are continuous at both ends (the slope is zero there); the curvature jumps
-    from zero to ``2 pi^2 height / length^2``. The peak, ``height``, is at the middle,
+    from zero to ``2 pi^2 peak / length^2``. The top, ``h = peak``, is at the middle,
     ``x = start + length / 2``. A car at speed ``v`` crosses it in ``length / v`` seconds.
 
     Parameters
     ----------
-    height : float
-        Height of the bump, m (> 0).
+    peak : float
+        Height of the top of the bump above the flat road, m (> 0).
     length : float
         Length of the bump along the road, m (> 0).
     start : float
@@ -653,19 +687,18 @@ class BumpRoad:
 
     Notes
     -----
-    The field ``height`` is the bump's height in m, so the profile in distance is
-    :meth:`profile` (``road.profile(x)[1]`` is ``h(x)``) rather than a ``height(x)`` method as
-    on :class:`HarmonicRoad`; the time-domain API (:meth:`at_time`, :meth:`wheel_inputs`, ...)
-    is the same, so the road works with :func:`suspension.simulate`. Adaptive integrators
+    Like every :class:`Road`, ``height(x)`` is the profile at distances ``x`` and ``at_time``
+    the height under a tyre, so the road works with :func:`suspension.simulate`. It is not a
+    sum of harmonics, so the frequency-domain solver does not take it. Adaptive integrators
     starting from rest on the flat stretch need a ``max_step`` shorter than the crossing time.
     """
 
-    height: float
+    peak: float
     length: float
     start: float = 0.0
 
     def __post_init__(self) -> None:
-        check.check_fields(self, positive_fields=(("height", "m"), ("length", "m")))
+        check.check_fields(self, positive_fields=(("peak", "m"), ("length", "m")))
         object.__setattr__(self, "start", check.as_real("start", self.start))
 
     def _phase(self, x) -> tuple[np.ndarray, np.ndarray]:
@@ -673,16 +706,20 @@ class BumpRoad:
         u = (check.finite_array("x", x) - self.start) / self.length
         return 2.0 * np.pi * u, (u >= 0.0) & (u <= 1.0)
 
+    def height(self, x):
+        """Road height ``h(x)`` (m) at distances ``x`` (m); any shape, vectorized."""
+        phase, inside = self._phase(x)
+        return np.where(inside, 0.5 * self.peak * (1.0 - np.cos(phase)), 0.0)[()]
+
     def profile(self, x) -> tuple[np.ndarray, np.ndarray]:
         """The profile at distances ``x`` (m, any shape): the pair ``(x, h(x))``, both in m."""
         points = np.asarray(check.finite_array("x", x))
-        phase, inside = self._phase(points)
-        return points, np.where(inside, 0.5 * self.height * (1.0 - np.cos(phase)), 0.0)
+        return points, np.asarray(self.height(points))
 
     def slope(self, x):
         """Road slope ``dh/dx`` (dimensionless) at distances ``x`` (m); any shape, vectorized."""
         phase, inside = self._phase(x)
-        gain = np.pi * self.height / self.length
+        gain = np.pi * self.peak / self.length
         return np.where(inside, gain * np.sin(phase), 0.0)[()]
 
     def at_time(self, t, velocity: float | None = None, delay: float = 0.0):
@@ -700,7 +737,7 @@ class BumpRoad:
         """
         v = _velocity(velocity)
         lag = check.as_real("delay", delay)
-        return self.profile(v * (check.finite_array("t", t) - lag))[1][()]
+        return self.height(v * (check.finite_array("t", t) - lag))
 
     def rate_at_time(self, t, velocity: float | None = None, delay: float = 0.0):
         """Vertical road velocity under a tyre (m/s): ``velocity * h'(velocity (t - delay))``."""
