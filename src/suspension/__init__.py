@@ -1,6 +1,7 @@
 """Suspension design by multi-objective optimization.
 
-The small package behind the course-book: vehicle models (quarter-car, half-car), random roads,
+The small package behind the course-book: vehicle models (quarter-car, half-car, seated
+half-car) described as data (:class:`LinearVehicle`), random roads,
 integrators, ride-comfort objectives and NSGA-II. Units are SI everywhere.
 """
 
@@ -15,19 +16,23 @@ from suspension.road import (
     BumpRoad,
     HarmonicRoad,
     RandomRoad,
+    Road,
     agostinacchio_amplitudes,
     agostinacchio_ratio,
     iso8608_gd,
     iso8608_psd,
     iso8608_rms_height,
 )
+from suspension.seated_car import SeatedHalfCar
 from suspension.simulation import SimulationResult, simulate
+from suspension.vehicle import LinearVehicle
 
 __all__ = [
     "DORMAND_PRINCE",
     "EULER",
     "RK4",
     "ButcherTableau",
+    "LinearVehicle",
     "SimulationResult",
     "comfort_class",
     "hypervolume",
@@ -45,6 +50,8 @@ __all__ = [
     "HarmonicRoad",
     "QuarterCar",
     "RandomRoad",
+    "Road",
+    "SeatedHalfCar",
     "agostinacchio_amplitudes",
     "agostinacchio_ratio",
     "batched_frequency_response",

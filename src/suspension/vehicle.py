@@ -213,8 +213,8 @@ class LinearModel:
         The outputs ISO 2631-1 ``Wk`` applies to (vertical accelerations felt by a person).
     design_parameters : tuple of str
         The parameters a ``designs`` array replaces by default.
-    positive_fields, non_negative_fields : tuple of (str, str)
-        ``(name, unit)`` of each parameter that must be > 0 or >= 0.
+    positive_fields, non_negative_fields, real_fields : tuple of (str, str)
+        ``(name, unit)`` of each parameter that must be > 0, >= 0, or any finite number.
     """
 
     coordinates: ClassVar[tuple[str, ...]] = ()
@@ -225,10 +225,13 @@ class LinearModel:
     design_parameters: ClassVar[tuple[str, ...]] = ()
     positive_fields: ClassVar[tuple[tuple[str, str], ...]] = ()
     non_negative_fields: ClassVar[tuple[tuple[str, str], ...]] = ()
+    real_fields: ClassVar[tuple[tuple[str, str], ...]] = ()
 
     def __post_init__(self) -> None:
         check.check_fields(self, positive_fields=self.positive_fields,
                            non_negative_fields=self.non_negative_fields)
+        for name, _ in self.real_fields:
+            object.__setattr__(self, name, check.as_real(name, getattr(self, name)))
 
     def second_order(self, p: Mapping[str, np.ndarray]) -> dict[str, np.ndarray]:
         """The model's equations for ``N`` designs at once.
@@ -249,7 +252,7 @@ class LinearModel:
     @classmethod
     def parameter_units(cls) -> dict[str, str]:
         """SI unit of each parameter."""
-        return dict(cls.positive_fields + cls.non_negative_fields)
+        return dict(cls.positive_fields + cls.non_negative_fields + cls.real_fields)
 
     def replace(self, **changes: float):
         """A copy with some parameters changed, e.g. ``car.replace(k3=25_000.0)``."""
@@ -465,10 +468,15 @@ def check_designs(car, designs, parameters: Sequence[str] | None = None) -> np.n
             f"N >= 1, got shape {array.shape}"
         )
     units = car.parameter_units()
-    positive = dict(car.positive_fields)
+    positive, non_negative = dict(car.positive_fields), dict(car.non_negative_fields)
     for column, name in enumerate(names):
         values = array[:, column]
-        bad = values <= 0.0 if name in positive else values < 0.0
+        if name in positive:
+            bad = values <= 0.0
+        elif name in non_negative:
+            bad = values < 0.0
+        else:
+            continue
         if np.any(bad):
             row = int(np.flatnonzero(bad)[0])
             allowed = "positive (> 0" if name in positive else "zero or positive (>= 0"
