@@ -1,9 +1,12 @@
-"""Benchmark: RMS responses of 100 half-car designs on a 1000-harmonic road.
+"""Benchmark: RMS responses of many half-car designs on a 1000-harmonic road.
 
 Times ``rms_response(car, road, designs=...)`` (every design solved together, vectorized) against
 a Python loop of single-design calls, and against the same batch solved by ``numpy.linalg.solve``
-(one LAPACK call per 4x4 system), side by side in one run, and prints the ratios. Run with
-``python bench/rms_response.py`` (``--designs`` and ``--repeats`` to change the size).
+(one LAPACK call per 4x4 system), side by side in one run, and prints the ratios: first for 100
+suspension designs ``(k3, k4, c1, c2)``, then for 1000 tyre designs ``(k1, k2)`` (the same batched
+path, ``parameters=("k1", "k2")``), which must match the loop to 1e-12 and be at least 20 times
+faster. Run with ``python bench/rms_response.py`` (``--designs``, ``--tyre-designs`` and
+``--repeats`` to change the size).
 """
 
 from __future__ import annotations
@@ -15,7 +18,7 @@ import time
 import numpy as np
 
 from suspension.frequency import rms_response
-from suspension.half_car import DESIGN_PARAMETERS, HALF_CAR_OUTPUTS, HalfCar
+from suspension.half_car import HALF_CAR_OUTPUTS, HalfCar
 from suspension.road import RandomRoad
 
 
@@ -32,7 +35,8 @@ def median_time(function, repeats: int) -> float:
 
 def rms_with_lapack(car, road, designs) -> dict[str, np.ndarray]:
     """The same RMS values with a plain ``numpy.linalg.solve`` on (N, H, 4, 4) matrices."""
-    M, C, K, F = car.design_matrices(designs)
+    vehicle = car.vehicle(designs)
+    M, C, K, F = vehicle.M[0], vehicle.C, vehicle.K, vehicle.F[0]
     S0, _, S2, D = car.output_matrices()
     n, a = road.complex_amplitudes()
     omega = 2.0 * np.pi * n * road.velocity
@@ -51,6 +55,7 @@ def rms_with_lapack(car, road, designs) -> dict[str, np.ndarray]:
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--designs", type=int, default=100)
+    parser.add_argument("--tyre-designs", type=int, default=1000)
     parser.add_argument("--repeats", type=int, default=15)
     args = parser.parse_args()
 
@@ -74,7 +79,7 @@ def main() -> None:
             rng.uniform(500, 4_000, args.designs),  # c2, N s/m
         ]
     )
-    variants = [car.replace(**dict(zip(DESIGN_PARAMETERS, row))) for row in designs]
+    variants = [car.with_design(row) for row in designs]
 
     def batched():
         return rms_response(car, road, designs=designs)
@@ -108,6 +113,38 @@ def main() -> None:
         f"   ratio {t_lapack / t_batch:5.1f}x"
         f"   (largest relative difference {worst_lapack:.1e})"
     )
+    tyres(car, road, rng, args.tyre_designs, args.repeats)
+
+
+def tyres(car, road, rng, count: int, repeats: int) -> None:
+    """Tyre stiffnesses batched like any other parameter, against the loop over single cars."""
+    designs = np.column_stack(
+        [rng.uniform(96_000, 384_000, count), rng.uniform(96_000, 384_000, count)]  # k1, k2, N/m
+    )
+    variants = [car.replace(k1=k1, k2=k2) for k1, k2 in designs]
+
+    def batched():
+        return rms_response(car, road, designs=designs, parameters=("k1", "k2"))
+
+    def loop():
+        return [rms_response(variant, road) for variant in variants]
+
+    batch_result, loop_result = batched(), loop()
+    worst = max(
+        float(np.max(np.abs(batch_result[name] / [r[name] for r in loop_result] - 1.0)))
+        for name in batch_result
+    )
+    t_batch = median_time(batched, max(3, repeats // 3))
+    t_loop = median_time(loop, 3)
+    ratio = t_loop / t_batch
+    print(f"rms_response: {count} tyre designs (k1, k2) x {len(road)} harmonics, 8 outputs")
+    print(f"  batched (parameters=k1,k2):  {t_batch * 1e3:8.2f} ms")
+    print(
+        f"  loop of single designs:      {t_loop * 1e3:8.2f} ms   ratio {ratio:5.1f}x"
+        f"   (largest relative difference {worst:.1e})"
+    )
+    ok = ratio >= 20.0 and worst <= 1e-12
+    print(f"  target: >= 20x and <= 1e-12: {'PASS' if ok else 'FAIL'}")
 
 
 if __name__ == "__main__":

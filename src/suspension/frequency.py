@@ -22,12 +22,13 @@ the systems for all designs and harmonics are solved together by array arithmeti
 from __future__ import annotations
 
 from collections.abc import Mapping
+from dataclasses import dataclass
 
 import numpy as np
 
 from suspension import _validation as check
 from suspension.comfort import check_weighting, gain_function
-from suspension.vehicle import LinearVehicle, as_vehicle
+from suspension.vehicle import MATRIX_NAMES, LinearVehicle, as_vehicle
 
 # Number of (design, harmonic) systems solved at once: it bounds the memory (about 16 n^2
 # bytes per system) and keeps the working arrays in the processor cache.
@@ -185,42 +186,72 @@ def _input_phasors(omega: np.ndarray, delays: np.ndarray) -> np.ndarray:
     return Q
 
 
-def _responses_chunk(vehicle: LinearVehicle, omega: np.ndarray, Q: np.ndarray, rows):
+@dataclass(frozen=True)
+class _Arrays:
+    """The description's matrices as the solver uses them: an array that is the same for every
+    design keeps a design axis of length 1 (it broadcasts), so shared parts cost nothing per
+    design; plus the sparsity pattern of the dynamic stiffness."""
+
+    M: np.ndarray
+    C: np.ndarray
+    K: np.ndarray
+    F: np.ndarray
+    S0: np.ndarray
+    S1: np.ndarray
+    S2: np.ndarray
+    D: np.ndarray
+    pattern: np.ndarray
+    size: int
+
+
+def _compact(array: np.ndarray) -> np.ndarray:
+    """``array[:1]`` if every design holds the same values, else ``array``."""
+    return array[:1] if np.all(array == array[:1]) else array
+
+
+def _solver_arrays(vehicle: LinearVehicle) -> _Arrays:
+    arrays = {key: _compact(getattr(vehicle, key)) for key in MATRIX_NAMES}
+    pattern = (np.any(arrays["M"] != 0, axis=0) | np.any(arrays["K"] != 0, axis=0)
+               | np.any(arrays["C"] != 0, axis=0))
+    return _Arrays(**arrays, pattern=pattern, size=vehicle.size)
+
+
+def _responses_chunk(model: _Arrays, omega: np.ndarray, Q: np.ndarray, rows):
     """Complex outputs ``rows`` for every design and harmonic, shape (len(rows), N, H)."""
-    n = vehicle.M.shape[1]
-    N = vehicle.size
+    n = model.pattern.shape[0]
+    N = model.size
     batch = (N, omega.size)
     w = omega[None, :]
     w2 = w**2
-    M, C, K = vehicle.M, vehicle.C, vehicle.K
-    pattern = np.any(M != 0, axis=0) | np.any(K != 0, axis=0) | np.any(C != 0, axis=0)
+    M, C, K = model.M, model.C, model.K
     # Entries of the dynamic stiffness K - w^2 M + j w C, each an (N, H) array, and the size of
     # each row, sum_j |K_ij| + w^2 |M_ij| + w |C_ij|, against which the pivots are judged.
     entries = {}
-    for i, j in zip(*np.nonzero(pattern)):
+    for i, j in zip(*np.nonzero(model.pattern)):
         entry = np.empty(batch, dtype=complex)
         entry.real = K[:, i, j][:, None] - M[:, i, j][:, None] * w2
         entry.imag = C[:, i, j][:, None] * w
         entries[int(i), int(j)] = entry
-    size_K = np.abs(K).sum(axis=2)  # (N, n)
+    size_K = np.abs(K).sum(axis=2)  # (N or 1, n)
     size_C = np.abs(C).sum(axis=2)
     size_M = np.abs(M).sum(axis=2)
     row_scale = [
         size_K[:, i][:, None] + size_M[:, i][:, None] * w2 + size_C[:, i][:, None] * w
         for i in range(n)
     ]
-    forcing = vehicle.F @ Q  # (N, n, H)
+    forcing = model.F @ Q  # (N or 1, n, H)
     rhs = [np.broadcast_to(forcing[:, i], batch) for i in range(n)]
-    Z = _finish(entries, rhs, row_scale, _elimination_order(pattern), batch)  # (n, N, H)
+    Z = _finish(entries, rhs, row_scale, _elimination_order(model.pattern), batch)  # (n, N, H)
     out = np.empty((len(rows), N, omega.size), dtype=complex)
     for r, row in enumerate(rows):
-        direct = vehicle.D[:, row][:, None, :] @ Q  # (N or 1, 1, H)
+        direct = model.D[:, row][:, None, :] @ Q  # (N or 1, 1, H)
         out[r] = direct[:, 0] if np.any(direct != 0) else 0.0
         for j in range(n):
-            s0, s1, s2 = (S[:, row, j][:, None] for S in (vehicle.S0, vehicle.S1, vehicle.S2))
-            if not (np.any(s0) or np.any(s1) or np.any(s2)):
+            s0, s1, s2 = (S[:, row, j][:, None] for S in (model.S0, model.S1, model.S2))
+            dynamic = np.any(s1) or np.any(s2)
+            if not (dynamic or np.any(s0)):
                 continue
-            gain = (s0 - s2 * omega**2) + 1j * (s1 * omega) if np.any(s1) or np.any(s2) else s0
+            gain = (s0 - s2 * omega**2) + 1j * (s1 * omega) if dynamic else s0
             out[r] += gain * Z[j]
     return out
 
@@ -276,6 +307,7 @@ def batched_frequency_response(
     v = check.positive("velocity", velocity, "m/s") if delayed else None
     delays = vehicle.delays(v, delayed)
     rows = [vehicle.outputs.index(name) for name in names]
+    model = _solver_arrays(vehicle)
     omega = 2.0 * np.pi * frequencies
     N = vehicle.size
     result = np.empty((len(rows), N, omega.size), dtype=complex)
@@ -283,7 +315,7 @@ def batched_frequency_response(
     for start in range(0, omega.size, block):
         w = omega[start : start + block]
         Q = _input_phasors(w, delays)
-        result[:, :, start : start + block] = _responses_chunk(vehicle, w, Q, rows)
+        result[:, :, start : start + block] = _responses_chunk(model, w, Q, rows)
     if not vehicle.batched:
         result = result[:, 0, :]
     return {name: result[r] for r, name in enumerate(names)}
@@ -374,6 +406,7 @@ def rms_response(
     wavenumbers, phasors = _harmonics_of(road)
     omega_all = 2.0 * np.pi * wavenumbers * v
     delays = vehicle.delays(v, wheelbase_delay)
+    model = _solver_arrays(vehicle)
     N = vehicle.size
     sums = {name: np.zeros(N) for name in names}
     block = max(1, _MAX_SYSTEMS // N)
@@ -381,7 +414,7 @@ def rms_response(
         omega = omega_all[start : start + block]
         power = np.abs(phasors[start : start + block]) ** 2 / 2.0  # (H,) m^2
         Q = _input_phasors(omega, delays)
-        Y = _responses_chunk(vehicle, omega, Q, rows)  # (len(rows), N, H)
+        Y = _responses_chunk(model, omega, Q, rows)  # (len(rows), N, H)
         squared = {base: np.abs(Y[r]) ** 2 for r, base in enumerate(base_names)}
         for name in names:
             if name in vehicle.outputs:
