@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import inspect
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
@@ -61,7 +61,6 @@ class Task:
     atol: float = 1e-12
     unit: str = ""
     general_hint: str = ""
-    extra: dict = field(default_factory=dict)
 
 
 _REGISTRY: dict[str, Task] = {}
