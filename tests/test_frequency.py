@@ -380,3 +380,21 @@ def test_solve_batched_falls_back_to_pivoting():
     np.testing.assert_allclose(x[:, 1], [0.0, 2.0])
     singular = solve_batched(np.zeros((2, 2, 1)), np.ones((2, 1)))
     assert np.all(np.isinf(singular))
+
+
+def test_tyre_designs_are_batched_like_any_parameter():
+    """k1, k2 (and masses, or the lever arms) go through the same vectorized path."""
+    rng = np.random.default_rng(4)
+    rows = np.column_stack([rng.uniform(96e3, 384e3, 12), rng.uniform(96e3, 384e3, 12)])
+    batched = rms_response(HalfCar(), PERIODIC_ROAD, SPEED, designs=rows, parameters=("k1", "k2"))
+    for i, (k1, k2) in enumerate(rows):
+        single = rms_response(HalfCar(k1=k1, k2=k2), PERIODIC_ROAD, SPEED)
+        for name, value in single.items():
+            assert batched[name][i] == pytest.approx(value, rel=1e-12), name
+    lever = rms_response(HalfCar(), PERIODIC_ROAD, SPEED, designs=[[1.2, 1.3]],
+                         parameters=("a", "b"))
+    single = rms_response(HalfCar(a=1.2, b=1.3), PERIODIC_ROAD, SPEED)
+    assert lever["pitch"][0] == pytest.approx(single["pitch"], rel=1e-12)
+    one = rms_response(HalfCar(), PERIODIC_ROAD, SPEED, designs=[[2e5]], parameters="k1")
+    assert one["tire_force_front"][0] == pytest.approx(
+        rms_response(HalfCar(k1=2e5), PERIODIC_ROAD, SPEED)["tire_force_front"], rel=1e-12)

@@ -223,3 +223,40 @@ def test_bad_input(kwargs, match):
                  "dt": 0.01, "method": "exact", **kwargs}
     with pytest.raises(ValueError, match=match):
         simulate(**arguments)
+
+
+# --------------------------------------------------------------------------- options
+
+
+def test_outputs_weighting_and_wheelbase_delay_options():
+    from suspension.comfort import WK, wk_filter, wk_magnitude
+
+    base = dict(car=HalfCar(), road=PERIODIC_ROAD, velocity=VELOCITY, duration=1.0, dt=0.01,
+                method="exact")
+    full = simulate(**base)
+    assert list(full.keys())[-1] == "body_acceleration_wk"
+    chosen = simulate(**base, outputs=("travel_rear", "pitch"))
+    assert list(chosen.keys()) == ["travel_rear", "pitch"]
+    np.testing.assert_array_equal(chosen["pitch"], full["pitch"])
+    assert "body_acceleration_wk" not in simulate(**base, weighting={})
+    pitched = simulate(**base, weighting={"pitch_wk": ("pitch_acceleration", WK)})
+    np.testing.assert_allclose(pitched["pitch_wk"], wk_filter(full["pitch_acceleration"], 0.01))
+    in_phase = simulate(**base, wheelbase_delay=False)
+    np.testing.assert_array_equal(in_phase.road[:, 0], in_phase.road[:, 1])
+    np.testing.assert_array_equal(in_phase.road[:, 0], full.road[:, 0])
+    with pytest.raises(ValueError, match="a gain function of frequency has no digital filter"):
+        simulate(**base, weighting={"w": ("body_acceleration", wk_magnitude)})
+    with pytest.raises(ValueError, match="outputs must be chosen from"):
+        simulate(**base, outputs=("seat_acceleration",))
+
+
+def test_designs_of_other_wheelbases_get_their_own_road():
+    rows = [[1.0, 1.5], [1.2, 1.6]]
+    batch = simulate(HalfCar(), PERIODIC_ROAD, VELOCITY, 1.0, 0.01, method="exact", designs=rows,
+                     parameters=("a", "b"))
+    assert batch.road.shape == (2, batch.t.size, 2)
+    for i, (a, b) in enumerate(rows):
+        single = simulate(HalfCar(a=a, b=b), PERIODIC_ROAD, VELOCITY, 1.0, 0.01, method="exact")
+        np.testing.assert_allclose(batch.road[i], single.road, rtol=0, atol=0)
+        np.testing.assert_allclose(batch["travel_rear"][i], single["travel_rear"], rtol=1e-12,
+                                   atol=1e-15)
