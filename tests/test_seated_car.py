@@ -164,6 +164,8 @@ def test_description_is_json_and_the_seat_cannot_leave_the_wheelbase():
     assert np.array(description["K"]).shape == (1, 5, 5)
     with pytest.raises(ValueError, match="seat_position must lie between the axles"):
         SeatedHalfCar(seat_position=1.2)
+    with pytest.raises(ValueError, match=r"between the axles.*got -1.6 m \(design 1\)"):
+        CAR.vehicle([[0.0], [-1.6]], parameters=("seat_position",))
     with pytest.raises(ValueError, match=r"m_seat must be positive \(> 0 kg\)"):
         SeatedHalfCar(m_seat=0.0)
     with pytest.raises(ValueError, match="seat_position must be a finite number"):

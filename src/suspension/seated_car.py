@@ -80,10 +80,19 @@ class SeatedHalfCar(HalfCar):
 
     def __post_init__(self) -> None:
         super().__post_init__()
-        if not -self.b <= self.seat_position <= self.a:
+        self.check_values({name: np.array([getattr(self, name)]) for name in ("a", "b",
+                                                                              "seat_position")})
+
+    def check_values(self, p) -> None:
+        """The seat must be mounted between the axles: ``-b <= seat_position <= a``."""
+        outside = (p["seat_position"] < -p["b"]) | (p["seat_position"] > p["a"])
+        if np.any(outside):
+            i = int(np.flatnonzero(outside)[0])
+            where = f" (design {i})" if outside.size > 1 else ""
             raise ValueError(
-                f"seat_position must lie between the axles, -b = {-self.b!r} m <= seat_position "
-                f"<= a = {self.a!r} m, got {self.seat_position!r} m"
+                f"seat_position must lie between the axles, -b = {-float(p['b'][i])!r} m <= "
+                f"seat_position <= a = {float(p['a'][i])!r} m, got "
+                f"{float(p['seat_position'][i])!r} m{where}"
             )
 
     def tuned_elements(self) -> tuple[tuple[str, str, float, str], ...]:

@@ -249,6 +249,13 @@ class LinearModel:
         """
         raise NotImplementedError
 
+    def check_values(self, p: Mapping[str, np.ndarray]) -> None:
+        """Raise ``ValueError`` if designs break a rule between parameters (none by default).
+
+        ``p`` is as for :meth:`second_order`; the single-valued rules (> 0, >= 0) are checked
+        before, from the field tables.
+        """
+
     @classmethod
     def parameter_units(cls) -> dict[str, str]:
         """SI unit of each parameter."""
@@ -515,6 +522,8 @@ def describe(car, designs=None, parameters: Sequence[str] | None = None) -> Line
     values = {name: np.full(N, float(getattr(car, name))) for name in car.parameter_units()}
     for column, name in enumerate(names):
         values[name] = rows[:, column].copy()
+    if designs is not None:
+        car.check_values(values)
     matrices = car.second_order(values)
     return LinearVehicle(
         name=type(car).__name__,
