@@ -160,3 +160,45 @@ def test_installed_script_runs():
     script = os.path.join(os.path.dirname(sys.executable), "suspension")
     process = subprocess.run([script, "--help"], capture_output=True, text=True)
     assert process.returncode == 0 and "optimize" in process.stdout
+
+
+# --------------------------------------------------------------------------- --car
+
+
+def test_optimize_the_seated_car_with_its_seat(tmp_path):
+    from suspension import SeatedHalfCar
+
+    output = tmp_path / "seat.txt"
+    objectives = "seat_acceleration_wk,travel_front,travel_rear"
+    assert cli.main(["optimize", *SMALL, "--car", "seated", "--objectives", objectives,
+                     "--output", str(output)]) == 0
+    fronts, names, variables = results.read_text(output)
+    assert names == objectives.split(",")
+    assert variables == ["k3", "k4", "c1", "c2", "k_seat", "c_seat"]
+    record = results.read_json(tmp_path / "seat.json")
+    assert record["settings"]["car"] == "seated"
+    final = SuspensionProblem(car=SeatedHalfCar(), objectives=tuple(names)).optimize(12, 6, seed=5)
+    np.testing.assert_array_equal(fronts[-1].F, final.F)
+
+
+def test_evaluate_judges_comfort_at_the_seat(capsys):
+    assert cli.main(["evaluate", "--car", "seated"]) == 0
+    out = capsys.readouterr().out
+    assert "seat_acceleration_wk" in out
+    from suspension import RandomRoad, SeatedHalfCar, rms_response
+    from suspension.comfort import WK
+
+    seat = rms_response(SeatedHalfCar(), RandomRoad(), 20.0,
+                        weighting={"w": ("seat_acceleration", WK)})["w"]
+    assert f"a_w = {seat:.3f} m/s^2" in out
+
+
+def test_an_unknown_car_or_a_seat_objective_on_the_half_car_exits_2(tmp_path, capsys):
+    with pytest.raises(SystemExit) as stop:
+        cli.main(["evaluate", "--car", "bus"])
+    assert stop.value.code == 2
+    with pytest.raises(SystemExit) as stop:
+        cli.main(["optimize", *SMALL, "--objectives", "seat_acceleration_wk",
+                  "--output", str(tmp_path / "x.txt")])
+    assert stop.value.code == 2
+    assert "objectives must be chosen from" in capsys.readouterr().err

@@ -14,8 +14,9 @@ from pathlib import Path
 import numpy as np
 
 from suspension.half_car import HalfCar
-from suspension.objectives import OBJECTIVES, PAPER_OBJECTIVES, UNITS
+from suspension.objectives import OBJECTIVES, PAPER_OBJECTIVES
 from suspension.road import RandomRoad
+from suspension.seated_car import SeatedHalfCar
 
 CAR_PARAMETERS = {
     "ms": "body mass, kg",
@@ -27,6 +28,9 @@ CAR_PARAMETERS = {
     "k1": "front tyre stiffness, N/m",
     "k2": "rear tyre stiffness, N/m",
 }
+CARS = {"half": HalfCar, "seated": SeatedHalfCar}
+"""The vehicle models of ``--car``: the paper's half-car, or the half-car with a driver's seat
+(whose seat spring k_seat and damper c_seat are then optimized too)."""
 DESIGN = {"k3": "front spring, N/m", "k4": "rear spring, N/m", "c1": "front damper, N s/m",
           "c2": "rear damper, N s/m"}
 
@@ -55,6 +59,10 @@ def _add_road(parser: argparse.ArgumentParser) -> None:
 def _add_car(parser: argparse.ArgumentParser) -> None:
     car = HalfCar()
     group = parser.add_argument_group("car (defaults: the package's HalfCar)")
+    group.add_argument("--car", choices=sorted(CARS), default="half",
+                       help="half: the paper's 4-DOF half-car (default); seated: with a driver's "
+                            "seat (5 DOF; k_seat, c_seat optimized too, seat_acceleration_wk "
+                            "available as an objective)")
     for name, text in CAR_PARAMETERS.items():
         group.add_argument(f"--{name}", type=float, default=getattr(car, name),
                            help=f"{text} (default {getattr(car, name):g})")
@@ -90,7 +98,8 @@ def _parser() -> argparse.ArgumentParser:
     group.add_argument("--crossover", default="sbx", choices=["sbx", "one_point"])
     group.add_argument("--mutation", default="polynomial", choices=["polynomial", "random_reset"])
     group.add_argument("--objectives", default=",".join(PAPER_OBJECTIVES),
-                       help=f"comma-separated, from {', '.join(OBJECTIVES)}")
+                       help=f"comma-separated, from {', '.join(OBJECTIVES)} (and "
+                            "seat_acceleration, seat_acceleration_wk with --car seated)")
     group.add_argument("--with-tyres", action="store_true",
                        help="also optimize the tyre stiffnesses k1, k2")
     group.add_argument("--travel-limit", type=float, default=None,
@@ -137,24 +146,27 @@ def _road(arguments) -> RandomRoad:
 
 
 def _car(arguments) -> HalfCar:
-    return HalfCar().replace(**{name: getattr(arguments, name) for name in CAR_PARAMETERS})
+    model = CARS[arguments.car]
+    return model().replace(**{name: getattr(arguments, name) for name in CAR_PARAMETERS})
 
 
 def _settings(arguments) -> dict:
     """Everything that decides the run, as plain JSON-able values."""
     keys = ["roughness", "length", "step", "min_wavelength", "max_wavelength", "velocity",
-            "road_seed", *CAR_PARAMETERS, "method", "duration", "dt", "pop_size", "generations",
+            "road_seed", "car", *CAR_PARAMETERS, "method", "duration", "dt", "pop_size", "generations",
             "seed", "crossover", "mutation", "objectives", "with_tyres", "travel_limit"]
     return {key: getattr(arguments, key) for key in keys}
 
 
 def _problem(arguments):
-    from suspension.problem import VARIABLES, SuspensionProblem
+    from suspension.problem import SuspensionProblem
 
     objectives = tuple(name.strip() for name in arguments.objectives.split(",") if name.strip())
+    car = _car(arguments)
+    tyres = ("k1", "k2") if arguments.with_tyres else ()
     return SuspensionProblem(
-        car=_car(arguments), road=_road(arguments), velocity=arguments.velocity,
-        objectives=objectives, variables=VARIABLES if arguments.with_tyres else VARIABLES[:4],
+        car=car, road=_road(arguments), velocity=arguments.velocity,
+        objectives=objectives, variables=car.design_parameters + tyres,
         method=arguments.method, travel_limit=arguments.travel_limit,
         duration=arguments.duration, dt=arguments.dt,
     )
@@ -214,7 +226,7 @@ def _optimize(arguments) -> int:
         results.write_atomically(json_path, results.format_json(
             settings, json_items, checkpoint,
             extra={"objective_names": list(problem.objectives), "variable_names": list(variables),
-                   "units": {name: UNITS[name] for name in problem.objectives}}))
+                   "units": dict(zip(problem.objectives, problem.units))}))
         results.write_atomically(arguments.output, results.format_text(
             text_blocks, problem.objectives, variables))
         if progress is not None:
@@ -241,17 +253,20 @@ def _evaluate(arguments) -> int:
     design = np.array([[arguments.k3, arguments.k4, arguments.c1, arguments.c2]])
     names = ("body_acceleration", "body_acceleration_wk", "travel_front", "travel_rear",
              "tire_force_front", "tire_force_rear")
+    names += tuple(f"{name}{suffix}" for name in car.comfort_outputs if name not in names
+                   for suffix in ("", "_wk"))
+    units = car.vehicle().unit_of
     values = objective_matrix(design, car, _road(arguments), arguments.velocity, names,
                               method=arguments.method, duration=arguments.duration,
-                              dt=arguments.dt)[0]
+                              dt=arguments.dt, parameters=tuple(DESIGN))[0]
     print(f"design: k3 = {arguments.k3:g} N/m, k4 = {arguments.k4:g} N/m, "
           f"c1 = {arguments.c1:g} N s/m, c2 = {arguments.c2:g} N s/m")
     print(f"road: ISO 8608 class {arguments.roughness} at {arguments.velocity:g} m/s, "
           f"method {arguments.method}")
     print(f"{'RMS output':<24}{'value':>14}  unit")
     for name, value in zip(names, values):
-        print(f"{name:<24}{value:>14.6g}  {UNITS[name]}")
-    weighted = values[names.index("body_acceleration_wk")]
+        print(f"{name:<24}{value:>14.6g}  {units[name]}")
+    weighted = values[names.index(f"{car.comfort_outputs[-1]}_wk")]  # at the seat if there is one
     print(f"comfort (ISO 2631-1 Annex C, a_w = {weighted:.3f} m/s^2): "
           f"{' / '.join(comfort_class(weighted))}")
     return 0
