@@ -18,6 +18,8 @@ import time
 import numpy as np
 
 from suspension.frequency import rms_response
+from suspension.objectives import objective_matrix
+from suspension.problem import SuspensionProblem
 from suspension.half_car import HALF_CAR_OUTPUTS, HalfCar
 from suspension.road import RandomRoad
 
@@ -117,34 +119,38 @@ def main() -> None:
 
 
 def tyres(car, road, rng, count: int, repeats: int) -> None:
-    """Tyre stiffnesses batched like any other parameter, against the loop over single cars."""
+    """Tyre stiffnesses batched like any other parameter, against the loop over single cars.
+
+    The loop is what the optimization problem did before tyres could be batched: one
+    ``objective_matrix`` call per design on a car with that design's ``k1, k2``. Both are timed
+    on the bench road (1000 harmonics) and on the optimization problem's own default road (an
+    ISO 8608 class C road at 20 m/s, 496 harmonics), for the paper's three objectives.
+    """
     designs = np.column_stack(
         [rng.uniform(96_000, 384_000, count), rng.uniform(96_000, 384_000, count)]  # k1, k2, N/m
     )
     variants = [car.replace(k1=k1, k2=k2) for k1, k2 in designs]
+    for label, chosen in (("bench road", road), ("problem road", SuspensionProblem().road)):
 
-    def batched():
-        return rms_response(car, road, designs=designs, parameters=("k1", "k2"))
+        def batched():
+            return objective_matrix(designs, car, chosen, parameters=("k1", "k2"))
 
-    def loop():
-        return [rms_response(variant, road) for variant in variants]
+        def loop():
+            return np.vstack([objective_matrix(v.design[None], v, chosen) for v in variants])
 
-    batch_result, loop_result = batched(), loop()
-    worst = max(
-        float(np.max(np.abs(batch_result[name] / [r[name] for r in loop_result] - 1.0)))
-        for name in batch_result
-    )
-    t_batch = median_time(batched, max(3, repeats // 3))
-    t_loop = median_time(loop, 3)
-    ratio = t_loop / t_batch
-    print(f"rms_response: {count} tyre designs (k1, k2) x {len(road)} harmonics, 8 outputs")
-    print(f"  batched (parameters=k1,k2):  {t_batch * 1e3:8.2f} ms")
-    print(
-        f"  loop of single designs:      {t_loop * 1e3:8.2f} ms   ratio {ratio:5.1f}x"
-        f"   (largest relative difference {worst:.1e})"
-    )
-    ok = ratio >= 20.0 and worst <= 1e-12
-    print(f"  target: >= 20x and <= 1e-12: {'PASS' if ok else 'FAIL'}")
+        worst = float(np.max(np.abs(batched() / loop() - 1.0)))
+        t_batch = median_time(batched, max(3, repeats // 3))
+        t_loop = median_time(loop, 3)
+        ratio = t_loop / t_batch
+        print(f"objective_matrix: {count} tyre designs (k1, k2) x {len(chosen)} harmonics "
+              f"({label}), 3 objectives")
+        print(f"  batched (parameters=k1,k2):  {t_batch * 1e3:8.2f} ms")
+        print(
+            f"  loop of single designs:      {t_loop * 1e3:8.2f} ms   ratio {ratio:5.1f}x"
+            f"   (largest relative difference {worst:.1e})"
+        )
+        ok = ratio >= 20.0 and worst <= 1e-12
+        print(f"  target >= 20x and <= 1e-12: {'PASS' if ok else 'FAIL'}")
 
 
 if __name__ == "__main__":
