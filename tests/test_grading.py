@@ -10,6 +10,12 @@ import suspension
 from suspension.grading import NOT_DONE, check, task_names
 
 
+@pytest.fixture(autouse=True)
+def strict_checks(monkeypatch):
+    """Checks raise on "Not done yet" too, as under nbgrader."""
+    monkeypatch.setenv("SUSPENSION_STRICT_CHECKS", "1")
+
+
 def right_frequencies(ms, mu, ks, kt):
     M = np.diag([ms, mu])
     K = np.array([[ks, -ks], [-ks, ks + kt]])

@@ -18,6 +18,12 @@ for topic in TOPICS:
     RIGHT.update(importlib.import_module(topic).RIGHT)
 
 
+@pytest.fixture(autouse=True)
+def strict_checks(monkeypatch):
+    """Checks raise on "Not done yet" too, as under nbgrader."""
+    monkeypatch.setenv("SUSPENSION_STRICT_CHECKS", "1")
+
+
 def test_every_task_has_an_independent_right_answer():
     assert sorted(RIGHT) == task_names()
 

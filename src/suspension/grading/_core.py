@@ -4,11 +4,36 @@ A *task* names a function the student writes, the cases it is tried on (inputs a
 package's reference gives), and the usual mistakes, each a way of turning the right answer into a
 typical wrong one, with a hint. :func:`check` runs the student's function on every case and
 answers in plain words. The reference code itself is never shown: only values are.
+
+What the checker guards against, besides wrong answers:
+
+- each call gets fresh, read-only copies of its inputs, so a function that changes its inputs
+  cannot corrupt a later case (or the next run of the check);
+- the student's function runs in a worker thread, so the expected values are not on any frame
+  it can reach through ``inspect.currentframe().f_back``; each call has a time limit and asks
+  "an endless loop?" when it is exceeded; what it prints is capped;
+- the global random generators (``random``, ``numpy.random``) are seeded for each call and
+  restored afterwards, so a check's verdict does not depend on luck;
+- an answer is coerced to a plain type before it is compared (a ``str`` subclass whose ``==``
+  is always true, or ``True`` for the index 1, is not accepted).
+
+For self-study an untouched exercise prints "Not done yet" and the notebook goes on; a check
+raises (so that nbgrader gives no points) when nbgrader runs it (it sets ``NBGRADER_EXECUTION``),
+when the environment variable ``SUSPENSION_STRICT_CHECKS`` is set to a value other than ``0``,
+or when called with ``strict=True``.
 """
 
 from __future__ import annotations
 
+import copy
+import ctypes
+import dataclasses
 import inspect
+import io
+import os
+import random
+import sys
+import threading
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from typing import Any
@@ -16,6 +41,10 @@ from typing import Any
 import numpy as np
 
 NOT_DONE = "Not done yet"
+STRICT_ENVIRONMENT = "SUSPENSION_STRICT_CHECKS"
+TIME_LIMIT = 10.0  # s per call of the student's function
+OUTPUT_LIMIT = 2000  # characters of the student's printed output shown per call
+_MANY_ENTRIES = 6  # arrays with more entries than this get an entry-by-entry report
 
 
 @dataclass(frozen=True)
@@ -51,7 +80,11 @@ class Mistake:
 
 @dataclass(frozen=True)
 class Task:
-    """An autograded exercise: the function to write, its cases and its usual mistakes."""
+    """An autograded exercise: the function to write, its cases and its usual mistakes.
+
+    ``hidden_cases`` (optional) builds the cases run by ``check(..., hidden=True)``, the hidden
+    tests of nbgrader: other inputs than the ones a student sees feedback on.
+    """
 
     name: str
     title: str
@@ -62,6 +95,8 @@ class Task:
     unit: str = ""
     general_hint: str = ""
     extra: dict = field(default_factory=dict)
+    hidden_cases: Callable[[], Sequence[Case]] | None = None
+    time_limit: float = TIME_LIMIT
 
 
 _REGISTRY: dict[str, Task] = {}
@@ -80,21 +115,20 @@ def task_names() -> list[str]:
     return sorted(_REGISTRY)
 
 
-def _format(value: Any) -> str:
-    with np.printoptions(precision=6, suppress=False, linewidth=100):
-        if isinstance(value, tuple):
-            return "(" + ", ".join(_format(item) for item in value) + ")"
-        if isinstance(value, np.ndarray):
-            return np.array2string(value, separator=", ")
-        if isinstance(value, float):
-            return f"{value:.6g}"
-        return repr(value)
+def graded() -> bool:
+    """True when a check must raise on failure: under nbgrader, or when asked to."""
+    if os.environ.get("NBGRADER_EXECUTION"):
+        return True
+    return os.environ.get(STRICT_ENVIRONMENT, "0").strip() not in ("", "0")
 
 
-def _as_comparable(value: Any) -> Any:
-    if isinstance(value, tuple | list) and value and not np.isscalar(value[0]):
-        return tuple(np.asarray(item) for item in value)
-    return np.asarray(value)
+# ---------------------------------------------------------------------------------------------
+# Plain values: what the student returned, coerced to the kind of the expected value
+# ---------------------------------------------------------------------------------------------
+
+
+class _WrongKind(Exception):
+    """The answer is not of the kind the task asks for (the message says which)."""
 
 
 def _is_text(value: Any) -> bool:
@@ -106,55 +140,216 @@ def _is_text(value: Any) -> bool:
     )
 
 
-def close(got: Any, expected: Any, rtol: float, atol: float) -> bool:
-    """True when ``got`` has the shape of ``expected`` and equals it within the tolerances.
+def _is_bool(value: Any) -> bool:
+    return isinstance(value, bool | np.bool_)
 
-    Text (a string, or a tuple of strings) must be equal exactly, and of the same kind.
+
+def _is_index(value: Any) -> bool:
+    return isinstance(value, int | np.integer) and not _is_bool(value)
+
+
+def _numbers(value: tuple) -> bool:
+    """True for a tuple of plain numbers (compared as one array: a list or array is fine)."""
+    return all(isinstance(item, int | float | np.integer | np.floating) and not _is_bool(item)
+               for item in value)
+
+
+def _plain_text(got: Any) -> str:
+    if not isinstance(got, str):
+        raise _WrongKind(f"The answer is one string, yours is a {type(got).__name__}.")
+    return str.__str__(got)  # an exact str, whatever the subclass overrides
+
+
+def _plain_sequence(got: Any) -> list:
+    if not isinstance(got, tuple | list):
+        raise _WrongKind(
+            f"Return a tuple (or list), in the order the task gives; yours is a "
+            f"{type(got).__name__}."
+        )
+    return list(tuple.__iter__(got) if isinstance(got, tuple) else list.__iter__(got))
+
+
+def plain(got: Any, expected: Any) -> Any:
+    """``got`` as plain Python/NumPy values of the kind of ``expected``.
+
+    Raises
+    ------
+    _WrongKind
+        When ``got`` cannot be such a value (a message says what was expected).
     """
+    if got is None:
+        raise _WrongKind("Your function returned None: is the `return` statement missing?")
+    if isinstance(expected, str):
+        return _plain_text(got)
     if _is_text(expected):
-        if isinstance(expected, str):
-            return isinstance(got, str) and got == expected
-        return isinstance(got, tuple | list) and tuple(got) == tuple(expected)
+        items = _plain_sequence(got)
+        return tuple(_plain_text(item) for item in items)
+    if _is_bool(expected):
+        if not _is_bool(got):
+            raise _WrongKind(f"The answer is True or False (a bool), yours is {got!r}.")
+        return bool(got)
+    if _is_index(expected):
+        if _is_bool(got):
+            raise _WrongKind(f"The answer is an index (an int), yours is the bool {got!r}.")
+        if isinstance(got, np.ndarray) and got.shape == () and got.dtype.kind in "iu":
+            return int(got)
+        if not _is_index(got):
+            raise _WrongKind(
+                f"The answer is an index (an int), yours is a {type(got).__name__}: {got!r}."
+            )
+        return int(got) if isinstance(got, np.integer) else int.__int__(got)
+    if isinstance(expected, tuple) and not _numbers(expected):
+        items = _plain_sequence(got)
+        if len(items) != len(expected):
+            raise _WrongKind(
+                f"Return {len(expected)} things, as a tuple, in the order the task gives "
+                f"(yours has {len(items)})."
+            )
+        plain_items, notes = [], []
+        for number, (item, e) in enumerate(zip(items, expected), start=1):
+            try:
+                plain_items.append(plain(item, e))
+            except _WrongKind as note:
+                notes.append(f"item {number} of {len(expected)}: {note}")
+        if notes:
+            raise _WrongKind(" ".join(notes))
+        return tuple(plain_items)
+    expected_array = np.asarray(expected)
+    if isinstance(got, str):
+        raise _WrongKind(f"The answer is a number or an array, yours is the string {got!r}.")
     try:
-        got_c, expected_c = _as_comparable(got), _as_comparable(expected)
-        if isinstance(expected_c, tuple):
-            if not isinstance(got_c, tuple) or len(got_c) != len(expected_c):
-                return False
-            return all(close(g, e, rtol, atol) for g, e in zip(got_c, expected_c))
-        if np.iscomplexobj(got_c) and not np.iscomplexobj(expected_c):
-            return False
-        if got_c.shape != expected_c.shape:
-            return False
-        return bool(np.allclose(got_c, expected_c, rtol=rtol, atol=atol, equal_nan=False))
-    except (TypeError, ValueError):
-        return False
-
-
-def _shape_note(got: Any, expected: Any) -> str:
-    if _is_text(expected):
-        if isinstance(expected, str) and not isinstance(got, str):
-            return f"The answer is one string, yours is a {type(got).__name__}."
-        return ""
-    try:
-        got_c, expected_c = _as_comparable(got), _as_comparable(expected)
+        got_array = np.array(got)  # a copy, of the base class: nothing of the student's is kept
     except (TypeError, ValueError):  # e.g. a list of arrays of different lengths
-        return ("Part of your answer is not one array (a list of arrays of different lengths?): "
-                "return NumPy arrays of the shapes the task gives.")
-    if isinstance(expected_c, tuple):
-        if not isinstance(got_c, tuple) or len(got_c) != len(expected_c):
-            return f"Return {len(expected_c)} things, as a tuple, in the order the task gives."
-        return ""
-    if isinstance(got_c, np.ndarray) and got_c.shape != expected_c.shape:
-        return f"The answer should have shape {expected_c.shape}, yours has shape {got_c.shape}."
-    if isinstance(got_c, np.ndarray) and np.iscomplexobj(got_c) and not np.iscomplexobj(expected_c):
-        return "The answer is a real number: did you forget to take the magnitude (np.abs)?"
-    return ""
+        raise _WrongKind(
+            "Part of your answer is not one array (a list of arrays of different lengths?): "
+            "return NumPy arrays of the shapes the task gives."
+        ) from None
+    if got_array.dtype.kind == "O" or got_array.dtype.kind in "SUV":
+        raise _WrongKind(
+            f"The answer is a number or an array of numbers, yours is a {type(got).__name__}."
+        )
+    if got_array.dtype.kind == "b" and expected_array.dtype.kind != "b":
+        raise _WrongKind("The answer is a number (or array of numbers), yours is True/False.")
+    if got_array.dtype.kind == "c" and expected_array.dtype.kind != "c":
+        raise _WrongKind(
+            "The answer is a real number: did you forget to take the magnitude (np.abs)?"
+        )
+    if got_array.shape != expected_array.shape:
+        raise _WrongKind(
+            f"The answer should have shape {expected_array.shape}, yours has shape "
+            f"{got_array.shape}."
+        )
+    return got_array
+
+
+def close(got: Any, expected: Any, rtol: float, atol: float) -> bool:
+    """True when ``got`` has the kind and shape of ``expected`` and equals it within tolerance.
+
+    Text (a string, or a tuple of strings) must be equal exactly, booleans and indices too.
+    """
+    try:
+        got = plain(got, expected)
+    except _WrongKind:
+        return False
+    return _equal(got, expected, rtol, atol)
+
+
+def _equal(got: Any, expected: Any, rtol: float, atol: float) -> bool:
+    """``got`` is already plain (see :func:`plain`)."""
+    if isinstance(expected, str) or _is_text(expected) or _is_bool(expected) or _is_index(
+        expected
+    ):
+        return got == (tuple(expected) if isinstance(expected, list) else expected)
+    if isinstance(expected, tuple) and not _numbers(expected):
+        return all(_equal(g, e, rtol, atol) for g, e in zip(got, expected))
+    expected_array = np.asarray(expected)
+    if expected_array.dtype.kind == "b":
+        return bool(np.array_equal(got, expected_array))
+    return bool(np.allclose(got, expected_array, rtol=rtol, atol=atol, equal_nan=False))
+
+
+# ---------------------------------------------------------------------------------------------
+# Feedback text
+# ---------------------------------------------------------------------------------------------
+
+
+def _format(value: Any, precision: int = 6) -> str:
+    with np.printoptions(precision=precision, suppress=False, linewidth=100, threshold=60):
+        if isinstance(value, tuple):
+            return "(" + ", ".join(_format(item, precision) for item in value) + ")"
+        if isinstance(value, np.ndarray):
+            return np.array2string(value, separator=", ")
+        if isinstance(value, float | np.floating):
+            return f"{float(value):.{precision}g}"
+        text = repr(value)
+        return text if len(text) <= 300 else text[:300] + " ..."
+
+
+def _relative_difference(got: Any, expected: Any) -> float | None:
+    try:
+        got_array = np.asarray(got, dtype=float)
+        expected_array = np.asarray(expected, dtype=float)
+        if got_array.shape != expected_array.shape:
+            return None
+        with np.errstate(divide="ignore", invalid="ignore"):
+            scale = np.maximum(np.abs(expected_array), np.finfo(float).tiny)
+            return float(np.nanmax(np.abs(got_array - expected_array) / scale))
+    except (TypeError, ValueError):
+        return None
+
+
+def _entries_that_differ(got: np.ndarray, expected: np.ndarray, rtol: float, atol: float,
+                         name: str = "") -> list[str]:
+    wrong = ~np.isclose(got, expected, rtol=rtol, atol=atol)
+    where = np.argwhere(wrong)
+    prefix = f"{name} " if name else ""
+    lines = [f"  {prefix}entries that differ ({len(where)} of {expected.size}):"]
+    for index in where[:8]:
+        position = tuple(int(i) for i in index)
+        label = position[0] if len(position) == 1 else position
+        lines.append(
+            f"    [{', '.join(map(str, position)) if len(position) > 1 else label}] "
+            f"expected: {_format(expected[tuple(index)], 9)}, got: {_format(got[tuple(index)], 9)}"
+        )
+    if len(where) > 8:
+        lines.append(f"    ... and {len(where) - 8} more")
+    return lines
+
+
+def _comparison(got: Any, expected: Any, unit: str, rtol: float, atol: float) -> list[str]:
+    """The expected/got lines: short, with enough digits to see the difference."""
+    several = isinstance(expected, tuple) and not _numbers(expected)
+    parts = list(zip(got, expected)) if several else [(got, expected)]
+    big = [
+        isinstance(e, np.ndarray) and (e.ndim >= 2 or e.size > _MANY_ENTRIES) for _, e in parts
+    ]
+    if any(big):
+        lines = []
+        for number, ((g, e), is_big) in enumerate(zip(parts, big), start=1):
+            name = f"item {number} of {len(parts)}:" if len(parts) > 1 else ""
+            if _equal(g, e, rtol, atol):
+                continue
+            if is_big:
+                lines.extend(_entries_that_differ(g, np.asarray(e), rtol, atol, name))
+            else:
+                lines.append(f"  {name} expected: {_format(e, 9)}{unit}, got: {_format(g, 9)}")
+        return lines
+    expected_text, got_text = _format(expected), _format(got)
+    lines = [f"  expected: {expected_text}{unit}", f"  got:      {got_text}"]
+    if expected_text == got_text:  # the difference hides in the digits not shown
+        lines = [f"  expected: {_format(expected, 15)}{unit}", f"  got:      {_format(got, 15)}"]
+        difference = _relative_difference(got, expected)
+        if difference is not None:
+            lines.append(
+                f"  relative difference: {difference:.2g} (the tolerance is rtol = {rtol:g})"
+            )
+    return lines
 
 
 def _diagnose(task: Task, case: Case, got: Any) -> str:
     for mistake in task.mistakes:
         try:
-            wrong = mistake.wrong(case.expected, *case.args)
+            wrong = mistake.wrong(case.expected, *copy.deepcopy(case.args))
         except Exception:  # a mistake model that does not apply to this case
             continue
         if close(got, wrong, rtol=max(task.rtol, 1e-6), atol=task.atol):
@@ -162,13 +357,159 @@ def _diagnose(task: Task, case: Case, got: Any) -> str:
     return task.general_hint
 
 
-def check(name: str, function: Callable[..., Any]) -> None:
+def _error_hint(error: BaseException) -> str:
+    if isinstance(error, ValueError) and "read-only" in str(error):
+        return (
+            "Do not change the arrays you are given (they are read-only): work on a copy "
+            "(F = F.copy()) or use functions that return new arrays, e.g. np.sort(F, axis=0) "
+            "instead of F.sort(axis=0)."
+        )
+    if isinstance(error, RecursionError):
+        return "Does your recursion ever stop?"
+    return ""
+
+
+# ---------------------------------------------------------------------------------------------
+# Calling the student's function: fresh read-only inputs, a worker thread, a time limit
+# ---------------------------------------------------------------------------------------------
+
+
+def _read_only(value: Any, seen: set[int] | None = None) -> Any:
+    """Make every NumPy array in ``value`` (a deep copy) read-only, recursively."""
+    seen = set() if seen is None else seen
+    if id(value) in seen:
+        return value
+    seen.add(id(value))
+    if isinstance(value, np.ndarray):
+        value.setflags(write=False)
+        if value.dtype.kind == "O":
+            for item in value.flat:
+                _read_only(item, seen)
+    elif isinstance(value, list | tuple | set | frozenset):
+        for item in value:
+            _read_only(item, seen)
+    elif isinstance(value, dict):
+        for item in value.values():
+            _read_only(item, seen)
+    elif dataclasses.is_dataclass(value) and not isinstance(value, type):
+        for item in vars(value).values() if hasattr(value, "__dict__") else ():
+            _read_only(item, seen)
+    elif hasattr(value, "__dict__") and not callable(value) and not isinstance(value, type):
+        for item in vars(value).values():
+            _read_only(item, seen)
+    return value
+
+
+def fresh_arguments(args: tuple) -> tuple:
+    """A deep copy of ``args`` whose NumPy arrays are read-only (lists become read-only arrays
+    only when the task gives arrays; lists stay lists)."""
+    return _read_only(copy.deepcopy(args))
+
+
+class _TimedOut(Exception):
+    pass
+
+
+class _CappedOutput(io.TextIOBase):
+    """A text stream that keeps the first ``limit`` characters and counts the rest."""
+
+    def __init__(self, limit: int):
+        self.limit, self.kept, self.dropped = limit, [], 0
+        self._size = 0
+
+    def writable(self) -> bool:
+        return True
+
+    def write(self, text: str) -> int:
+        room = self.limit - self._size
+        if room > 0:
+            self.kept.append(text[:room])
+            self._size += min(len(text), room)
+        self.dropped += max(0, len(text) - max(room, 0))
+        return len(text)
+
+    def text(self) -> str:
+        out = "".join(self.kept)
+        if self.dropped:
+            out += (f"\n... ({self.dropped} more characters of printed output not shown: "
+                    "print less inside your function)\n")
+        return out
+
+
+def _stop_thread(thread: threading.Thread) -> None:
+    """Ask a runaway worker thread to stop (works while it runs Python code)."""
+    ctypes.pythonapi.PyThreadState_SetAsyncExc(
+        ctypes.c_ulong(thread.ident), ctypes.py_object(_TimedOut)
+    )
+
+
+def _run(function: Callable[..., Any], args: tuple, limit: float, seed: int) -> Any:
+    """``function(*args)`` in a worker thread, within ``limit`` seconds, output capped.
+
+    The worker's frames hold only the function, its (fresh) arguments and the result box, so the
+    expected values are out of reach of ``inspect.currentframe().f_back``.
+    """
+    box: dict[str, Any] = {}
+
+    def call(function=function, args=args, box=box):
+        try:
+            box["value"] = function(*args)
+        except BaseException as error:  # noqa: BLE001 (reported to the main thread)
+            box["error"] = error
+
+    output = _CappedOutput(OUTPUT_LIMIT)
+    python_state, numpy_state = random.getstate(), np.random.get_state()
+    random.seed(seed)
+    np.random.seed(seed)
+    streams = sys.stdout, sys.stderr
+    sys.stdout = sys.stderr = output
+    worker = threading.Thread(target=call, name="suspension-check", daemon=True)
+    try:
+        worker.start()
+        worker.join(limit)
+        if worker.is_alive():
+            _stop_thread(worker)
+            worker.join(1.0)
+            raise _TimedOut
+    except BaseException:
+        if worker.is_alive():  # e.g. KeyboardInterrupt while waiting: stop the worker too
+            _stop_thread(worker)
+        raise
+    finally:
+        sys.stdout, sys.stderr = streams
+        random.setstate(python_state)
+        np.random.set_state(numpy_state)
+        printed = output.text()
+        if printed:
+            sys.stdout.write(printed if printed.endswith("\n") else printed + "\n")
+    if "error" in box:
+        raise box["error"]
+    return box.get("value")
+
+
+# ---------------------------------------------------------------------------------------------
+# The check
+# ---------------------------------------------------------------------------------------------
+
+
+class _Failure(Exception):
+    """A failed check: the message for the student."""
+
+
+def _fail(message: str, strict: bool) -> None:
+    if strict:
+        raise AssertionError(message)
+    print(message)
+
+
+def check(name: str, function: Callable[..., Any], *, hidden: bool = False,
+          strict: bool | None = None) -> None:
     """Run the student's ``function`` on every case of task ``name`` and give feedback.
 
     Prints a short confirmation when every case passes. Otherwise raises ``AssertionError``
     whose message says which case failed, what was expected, what came back and, for the usual
     mistakes, a hint. An untouched stub (one that raises ``NotImplementedError``) gets the
-    "Not done yet" message.
+    "Not done yet" message: printed for self-study (the notebook goes on), raised when graded.
 
     Parameters
     ----------
@@ -176,47 +517,73 @@ def check(name: str, function: Callable[..., Any]) -> None:
         The task, as written in the exercise's check cell.
     function : callable
         The student's function.
+    hidden : bool
+        Run the task's hidden cases (nbgrader's hidden tests) instead of the visible ones.
+    strict : bool, optional
+        Raise ``AssertionError`` on "Not done yet" too. The default is :func:`graded`: true
+        under nbgrader (``NBGRADER_EXECUTION``) or with ``SUSPENSION_STRICT_CHECKS=1``.
     """
     if name not in _REGISTRY:
         raise ValueError(f"unknown exercise task {name!r}; known tasks: {task_names()}")
+    strict = graded() if strict is None else bool(strict)
     task = _REGISTRY[name]
     if not callable(function):
         raise AssertionError(
-            f"{task.title}: the check needs your function itself, got {function!r}. "
+            f"{task.title}: the check needs your function itself, got {_format(function)}. "
             "Pass the function's name without calling it, e.g. check(..., my_function)."
         )
-    cases = list(task.cases())
+    if hidden and task.hidden_cases is None:
+        raise ValueError(f"task {name!r} has no hidden cases")
+    cases = list(task.hidden_cases() if hidden else task.cases())
+    kind = "hidden case" if hidden else "case"
     for number, case in enumerate(cases, start=1):
+        where = f"{kind} {number} of {len(cases)} ({case.label})"
         try:
-            got = function(*case.args)
+            got = _run(function, fresh_arguments(case.args), task.time_limit, seed=number)
         except NotImplementedError:
-            raise AssertionError(
+            _fail(
                 f"{NOT_DONE}: {task.title}. Replace `raise NotImplementedError()` in "
                 f"`{getattr(function, '__name__', 'your function')}` with your code, "
-                "run that cell, then run this check again."
+                "run that cell, then run this check again.",
+                strict,
+            )
+            return
+        except _TimedOut:
+            raise AssertionError(
+                f"{task.title}: your function did not return within {task.time_limit:g} s on "
+                f"{where}: an endless loop? Check that every while loop ends (does its "
+                "condition ever become false?)."
             ) from None
         except Exception as error:  # the student's code failed: say where, in plain words
+            hint = _error_hint(error)
             raise AssertionError(
                 f"{task.title}: your function raised {type(error).__name__}: {error}\n"
-                f"  on case {number} of {len(cases)} ({case.label}), called with "
-                f"{_describe_args(function, case.args)}."
+                f"  on {where}, called with {_describe_args(function, case.args)}."
+                + (f"\n  hint: {hint}" if hint else "")
             ) from None
-        if close(got, case.expected, task.rtol, task.atol):
+        try:
+            got_plain = plain(got, case.expected)
+        except _WrongKind as wrong_kind:
+            lines = [
+                f"{task.title}: {where} is not right.",
+                f"  expected: {_format(case.expected)}{' ' + task.unit if task.unit else ''}",
+                f"  got:      {_format(got)}",
+                f"  note: {wrong_kind}",
+            ]
+            hint = _diagnose(task, case, got)
+            if hint and got is not None:
+                lines.append(f"  hint: {hint}")
+            raise AssertionError("\n".join(lines)) from None
+        if _equal(got_plain, case.expected, task.rtol, task.atol):
             continue
         unit = f" {task.unit}" if task.unit else ""
-        lines = [
-            f"{task.title}: case {number} of {len(cases)} ({case.label}) is not right.",
-            f"  expected: {_format(case.expected)}{unit}",
-            f"  got:      {_format(got)}",
-        ]
-        note = _shape_note(got, case.expected)
-        if note:
-            lines.append(f"  note: {note}")
-        hint = _diagnose(task, case, got)
+        lines = [f"{task.title}: {where} is not right."]
+        lines += _comparison(got_plain, case.expected, unit, task.rtol, task.atol)
+        hint = _diagnose(task, case, got_plain)
         if hint:
             lines.append(f"  hint: {hint}")
         raise AssertionError("\n".join(lines))
-    print(f"Well done: {task.title} passes all {len(cases)} checks.")
+    print(f"Well done: {task.title} passes all {len(cases)} {'hidden ' if hidden else ''}checks.")
 
 
 def _describe_args(function: Callable[..., Any], args: tuple) -> str:
@@ -228,5 +595,10 @@ def _describe_args(function: Callable[..., Any], args: tuple) -> str:
     for index, value in enumerate(args):
         label = names[index] if index < len(names) else f"argument {index + 1}"
         numeric = isinstance(value, float | int | np.ndarray) and not isinstance(value, bool)
-        parts.append(f"{label}={_format(value) if numeric else repr(value)}")
+        parts.append(f"{label}={_format(value) if numeric else _format_other(value)}")
     return ", ".join(parts)
+
+
+def _format_other(value: Any) -> str:
+    text = repr(value)
+    return text if len(text) <= 200 else text[:200] + " ..."
