@@ -334,6 +334,8 @@ def _comparison(got: Any, expected: Any, unit: str, rtol: float, atol: float) ->
             else:
                 lines.append(f"  {name} expected: {_format(e, 9)}{unit}, got: {_format(g, 9)}")
         return lines
+    if isinstance(expected, tuple) and _numbers(expected):  # show the answer as a tuple too
+        got = tuple(float(item) for item in np.ravel(got))
     expected_text, got_text = _format(expected), _format(got)
     lines = [f"  expected: {expected_text}{unit}", f"  got:      {got_text}"]
     if expected_text == got_text:  # the difference hides in the digits not shown
@@ -347,14 +349,17 @@ def _comparison(got: Any, expected: Any, unit: str, rtol: float, atol: float) ->
 
 
 def _diagnose(task: Task, case: Case, got: Any) -> str:
-    for mistake in task.mistakes:
+    """The hint of the usual mistake that matches ``got`` best (the first of equals)."""
+    matches = []
+    for number, mistake in enumerate(task.mistakes):
         try:
             wrong = mistake.wrong(case.expected, *copy.deepcopy(case.args))
         except Exception:  # a mistake model that does not apply to this case
             continue
         if close(got, wrong, rtol=max(task.rtol, 1e-6), atol=task.atol):
-            return mistake.hint
-    return task.general_hint
+            distance = _relative_difference(got, wrong) if not _is_text(wrong) else 0.0
+            matches.append((distance or 0.0, number, mistake.hint))
+    return min(matches)[2] if matches else task.general_hint
 
 
 def _error_hint(error: BaseException) -> str:

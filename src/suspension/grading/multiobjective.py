@@ -35,13 +35,24 @@ _DOMINANCE_CASES = (
     ((0.5, 0.5, 0.5), (0.5, 0.7, 0.5), "three objectives, a better in f2 only"),
     ((0.5, 0.5, 0.9), (0.5, 0.7, 0.5), "three objectives, a trade-off"),
     ((-1.0, 4.0), (-1.0, 4.0 + 1e-9), "negative values, a better by 1e-9 in f2"),
+    # trade-offs with the smaller sum: a weighted sum is not dominance
+    ((1.0, 3.0), (2.0, 2.5), "a trade-off where a has the smaller sum"),
+    ((0.2, 0.9, 0.1), (0.5, 0.5, 0.5), "three objectives, a trade-off, a has the smaller sum"),
+)
+
+_HIDDEN_DOMINANCE_CASES = (
+    ((3.0, 1.0), (2.0, 4.0), "a trade-off: a worse in f1, better in f2, smaller sum"),
+    ((0.0, 0.0), (0.0, 0.0), "two zero vectors"),
+    ((1.0, 1.0, 1.0, 1.0), (1.0, 1.0, 1.0, 2.0), "four objectives, a better in the last"),
+    ((5.0, 5.0), (5.0, 4.0), "equal in f1, a worse in f2"),
+    ((-3.0, 2.0, 7.0), (-2.0, 2.0, 7.5), "negative values, a better in two objectives"),
 )
 
 
-def _dominance_cases():
+def _dominance_cases(table=_DOMINANCE_CASES):
     return [
         Case((np.array(a), np.array(b)), dominates(a, b), label)
-        for a, b, label in _DOMINANCE_CASES
+        for a, b, label in table
     ]
 
 
@@ -50,7 +61,13 @@ register(
         name="multiobjective.dominates",
         title="Pareto dominance",
         cases=_dominance_cases,
+        hidden_cases=lambda: _dominance_cases(_HIDDEN_DOMINANCE_CASES),
         mistakes=(
+            Mistake(
+                lambda expected, a, b: bool(np.sum(a) < np.sum(b)),
+                "A smaller sum of the objectives is not dominance: in a trade-off (a better in "
+                "one objective, worse in another) neither design dominates, whatever the sums.",
+            ),
             Mistake(
                 lambda expected, a, b: bool(np.any(a < b)),
                 "Better in one objective is not enough: a must also be no worse than b in "
@@ -282,6 +299,24 @@ _TOURNAMENTS = (
     (_POPULATION_RANK, _POPULATION_CROWDING, 5, 2, "designs 5 and 2 of seven, same front"),
     (_POPULATION_RANK, _POPULATION_CROWDING, 6, 0, "designs 6 and 0 of seven, both infinite"),
     (_POPULATION_RANK, _POPULATION_CROWDING, 4, 1, "designs 4 and 1 of seven, a tie"),
+    # more complete ties: a random tie-break cannot pass them all
+    (_POPULATION_RANK, _POPULATION_CROWDING, 1, 4, "designs 1 and 4 of seven, a tie"),
+    (_POPULATION_RANK, _POPULATION_CROWDING, 0, 2 + 4, "designs 0 and 6 of seven"),
+    (np.array([0, 0]), np.array([np.inf, np.inf]), 1, 0, "two boundary designs of one front"),
+    (np.array([2, 2, 2]), np.array([0.3, 0.3, 0.3]), 2, 0, "a complete tie, i = 2, j = 0"),
+    (np.array([2, 2, 2]), np.array([0.3, 0.3, 0.3]), 0, 2, "a complete tie, i = 0, j = 2"),
+    (np.array([1, 1, 1, 1]), np.array([0.7, 0.1, 0.7, 0.7]), 3, 2, "a tie, i = 3, j = 2"),
+    (np.array([1, 1, 1, 1]), np.array([0.7, 0.1, 0.7, 0.7]), 2, 3, "a tie, i = 2, j = 3"),
+    (np.array([0, 0, 0]), np.array([1.5, 1.5, 0.2]), 1, 0, "a tie, i = 1, j = 0"),
+)
+
+_HIDDEN_TOURNAMENTS = (
+    (np.array([3, 0]), np.array([np.inf, 0.1]), 0, 1, "worse front, infinite crowding"),
+    (np.array([1, 1, 0]), np.array([0.4, 0.9, 0.1]), 0, 1, "same front, j more isolated"),
+    (np.array([1, 1, 0]), np.array([0.4, 0.9, 0.1]), 1, 2, "better front wins"),
+    (np.array([4, 4]), np.array([2.0, 2.0]), 1, 0, "a complete tie, i = 1"),
+    (np.array([4, 4]), np.array([2.0, 2.0]), 0, 1, "a complete tie, i = 0"),
+    (np.array([0, 0, 0]), np.array([0.5, 0.5, 0.5]), 2, 1, "a complete tie, i = 2"),
 )
 
 
@@ -290,10 +325,10 @@ def _winner(rank, crowding, i, j):
     return int(tournament(rank, crowding, np.array([[i, j]]), np.array([0.0]))[0])
 
 
-def _tournament_cases():
+def _tournament_cases(table=_TOURNAMENTS):
     return [
         Case((rank, crowding, i, j), _winner(rank, crowding, i, j), label)
-        for rank, crowding, i, j, label in _TOURNAMENTS
+        for rank, crowding, i, j, label in table
     ]
 
 
@@ -314,6 +349,7 @@ register(
         name="multiobjective.tournament_winner",
         title="Binary tournament by rank and crowding",
         cases=_tournament_cases,
+        hidden_cases=lambda: _tournament_cases(_HIDDEN_TOURNAMENTS),
         mistakes=(
             Mistake(
                 _crowding_first,
@@ -376,12 +412,13 @@ def _sbx_cases():
 
 
 def _sbx_wrong(y1, y2, lower, upper, eta, u, bounded=True, exponent=None, half_split=False,
-               clip=False):
+               clip=False, room_factor=2.0):
     """SBX children with one of the usual mistakes (for wrong answers only)."""
     exponent = 1.0 / (eta + 1.0) if exponent is None else exponent
     children = []
     for room, sign in ((y1 - lower, -1.0), (upper - y2, 1.0)):
-        alpha = 2.0 - (1.0 + 2.0 * room / (y2 - y1)) ** -(eta + 1.0) if bounded else 2.0
+        beta = 1.0 + room_factor * room / (y2 - y1)
+        alpha = 2.0 - beta ** -(eta + 1.0) if bounded else 2.0
         inside = u <= 0.5 if half_split else u <= 1.0 / alpha
         beta_q = (u * alpha) ** exponent if inside else (1.0 / (2.0 - u * alpha)) ** exponent
         children.append(0.5 * (y1 + y2) + sign * beta_q * 0.5 * (y2 - y1))
@@ -418,6 +455,12 @@ register(
                 lambda expected, *args: _sbx_wrong(*args, half_split=True),
                 "The two branches of beta_q split at u = 1/alpha, not at u = 0.5 (they are the "
                 "same only without bounds, alpha = 2).",
+            ),
+            Mistake(
+                lambda expected, *args: _sbx_wrong(*args, room_factor=1.0),
+                "The factor 2 is missing: beta = 1 + 2 (y1 - lower) / (y2 - y1) for c1 and "
+                "1 + 2 (upper - y2) / (y2 - y1) for c2. Far from the bounds the children hardly "
+                "change, so look at the digits.",
             ),
             Mistake(
                 _sbx_exponent_one_over_eta,
