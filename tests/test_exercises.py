@@ -118,3 +118,42 @@ def test_check_mode_defaults_to_the_course_folders(monkeypatch, capsys):
     monkeypatch.chdir(ROOT)
     assert main(["--check"]) == 0
     assert capsys.readouterr().out == ""
+
+
+def test_hidden_tests_are_removed_from_exercises():
+    from suspension.exercises import strip_hidden_tests
+
+    source = 'check("a", f)\n### BEGIN HIDDEN TESTS\ncheck("a", f, hidden=True)\n### END HIDDEN TESTS'
+    assert strip_hidden_tests(source) == 'check("a", f)'
+    with pytest.raises(ValueError, match="HIDDEN TESTS"):
+        strip_hidden_tests("### BEGIN HIDDEN TESTS\nx = 1")
+    with pytest.raises(ValueError, match="HIDDEN TESTS"):
+        strip_hidden_tests("x = 1\n### END HIDDEN TESTS")
+    for exercise in sorted((ROOT / "exercises").glob("*.ipynb")):
+        assert "hidden=True" not in exercise.read_text(encoding="utf-8")
+
+
+def test_every_check_cell_imports_the_checker_under_a_private_name():
+    """A student's own check() in an answer cell cannot replace the checker."""
+    for path in sorted((ROOT / "solutions").glob("*.ipynb")):
+        for cell in nbformat.read(path, as_version=4).cells:
+            if "check" in cell.metadata.get("tags", []):
+                lines = cell.source.splitlines()
+                assert lines[0] == "from suspension.grading import check as _check", path.name
+                calls = [line for line in lines if "check(" in line]
+                assert all(line.startswith("_check(") for line in calls), path.name
+
+
+def test_nbgrader_source_keeps_solutions_and_hidden_tests_under_an_exercise_title(tmp_path):
+    from suspension.exercises import write_nbgrader_course
+
+    written = write_nbgrader_course(ROOT / "solutions", tmp_path)
+    assert [p.parent.name for p in written] == [p.stem for p in sorted(
+        (ROOT / "solutions").glob("*.ipynb"))]
+    for path in written:
+        notebook = nbformat.read(path, as_version=4)
+        assert notebook.cells[0].source.startswith("# Exercises:"), path.name
+        text = path.read_text(encoding="utf-8")
+        assert "### BEGIN SOLUTION" in text and "### BEGIN HIDDEN TESTS" in text
+        assert "# Solutions:" not in text
+    assert "course_id" in (tmp_path / "nbgrader_config.py").read_text()

@@ -1,18 +1,23 @@
-"""The autograded tasks of Chapter 4: right answers pass, stubs are "not done", mistakes get hints."""
+"""The autograded tasks of Chapter 4: right answers pass, stubs are "not done", mistakes get hints.
+
+The right answers are written from the physics and the definitions, not from the package: Newton's
+law for the two masses, |1 + h s| <= 1 for complex s, and the least-squares slope by its formula.
+"""
 
 import numpy as np
 import pytest
 from conftest import feedback
 
+from suspension import HalfCar, QuarterCar
 from suspension.grading import check
 
-# The Dormand-Prince 5(4) weights as published (Hairer, Norsett & Wanner, table II.5.2).
-B = np.array([35 / 384, 0, 500 / 1113, 125 / 192, -2187 / 6784, 11 / 84, 0])
-B_HAT = np.array([5179 / 57600, 0, 7571 / 16695, 393 / 640, -92097 / 339200, 187 / 2100, 1 / 40])
 
-
-def right_euler(fun, t, y, h):
-    return y + h * fun(t, y)
+def right_derivative(car, x, q):
+    zs, zu, vs, vu = x
+    suspension_force = car.ks * (zs - zu) + car.cs * (vs - vu)  # pushes the body down
+    tyre_force = car.kt * (zu - q)  # pushes the wheel down when compressed
+    return np.array([vs, vu, -suspension_force / car.ms,
+                     (suspension_force - tyre_force) / car.mu])
 
 
 def right_rk4(fun, t, y, h, stage_h=None, weights=(1, 2, 2, 1), offsets=(0.5, 0.5, 1.0)):
@@ -25,50 +30,50 @@ def right_rk4(fun, t, y, h, stage_h=None, weights=(1, 2, 2, 1), offsets=(0.5, 0.
     return y + h * (w[0] * k1 + w[1] * k2 + w[2] * k3 + w[3] * k4)
 
 
-def right_error_estimate(K, h):
-    return h * (B - B_HAT) @ K
+def right_euler(fun, t, y, h):
+    return y + h * fun(t, y)
 
 
-def right_error_norm(error, y, y_new, rtol, atol):
-    scale = atol + rtol * np.maximum(np.abs(y), np.abs(y_new))
-    return np.sqrt(np.mean((error / scale) ** 2))
+def right_largest_stable_step(car):
+    limits = []
+    for s in np.linalg.eigvals(car.state_space().A):
+        # |1 + h s|^2 = (1 + h Re s)^2 + (h Im s)^2 <= 1  <=>  h <= -2 Re s / |s|^2
+        limits.append(-2.0 * s.real / (s.real**2 + s.imag**2))
+    return max(0.0, min(limits))
 
 
-def right_next_step(h, norm, exponent=0.2, safety=0.9, clip=True):
-    if norm == 0:
-        return 10.0 * h
-    factor = safety * norm ** (-exponent)
-    return h * (min(10.0, max(0.2, factor)) if clip else factor)
+def right_observed_order(h, errors):
+    x, y = np.log(h), np.log(errors)
+    return float(np.sum((x - x.mean()) * (y - y.mean())) / np.sum((x - x.mean()) ** 2))
 
 
 RIGHT = {
-    "integrate.euler_step": right_euler,
+    "integrate.quarter_car_derivative": right_derivative,
     "integrate.rk4_step": right_rk4,
-    "integrate.dp_error_estimate": right_error_estimate,
-    "integrate.error_norm": right_error_norm,
-    "integrate.next_step": right_next_step,
+    "integrate.largest_stable_euler_step": right_largest_stable_step,
+    "integrate.observed_order": right_observed_order,
 }
 
 
-def norm_variant(error, y, y_new, rtol, atol, size="both", reduce="rms", swap=False):
-    sizes = {"both": np.maximum(np.abs(y), np.abs(y_new)), "old": np.abs(y), "new": np.abs(y_new)}
-    scale = (rtol + atol * sizes[size]) if swap else (atol + rtol * sizes[size])
-    ratio = error / scale
-    return {
-        "rms": np.sqrt(np.mean(ratio**2)),
-        "max": np.max(np.abs(ratio)),
-        "mean_square": np.mean(ratio**2),
-        "sum": np.sqrt(np.sum(ratio**2)),
-    }[reduce]
+def derivative_variant(car, x, q, **change):
+    zs, zu, vs, vu = x
+    damper = change.get("damper", 1.0)
+    spring = car.ks * (zs - zu) + damper * car.cs * (vs - vu)
+    tyre = car.kt * (zu - (0.0 if change.get("no_road") else q))
+    return np.array([vs, vu, -spring / car.ms, (spring - tyre) / car.mu])
 
 
 @pytest.mark.parametrize(
     ("name", "wrong", "hint"),
     [
-        ("integrate.euler_step", lambda f, t, y, h: y + f(t, y), "left out the step size"),
-        ("integrate.euler_step", lambda f, t, y, h: h * f(t, y), "only the change"),
-        ("integrate.euler_step", lambda f, t, y, h: y + h * f(t + h, y), "start of the step"),
-        ("integrate.euler_step", lambda f, t, y, h: y - h * f(t, y), "sign"),
+        ("integrate.quarter_car_derivative", lambda car, x, q: right_derivative(car, x, q)[2:],
+         "all four derivatives"),
+        ("integrate.quarter_car_derivative",
+         lambda car, x, q: derivative_variant(car, x, q, no_road=True), "road is missing"),
+        ("integrate.quarter_car_derivative",
+         lambda car, x, q: derivative_variant(car, x, q, damper=-1.0), "sign of the damper"),
+        ("integrate.quarter_car_derivative",
+         lambda car, x, q: np.roll(right_derivative(car, x, q), 2), "order of the state"),
         ("integrate.rk4_step", lambda f, t, y, h: right_rk4(f, t, y, h, stage_h=1.0),
          "stages need the step size"),
         ("integrate.rk4_step", lambda f, t, y, h: right_rk4(f, t, y, h, weights=(1, 1, 1, 1)),
@@ -77,33 +82,46 @@ def norm_variant(error, y, y_new, rtol, atol, size="both", reduce="rms", swap=Fa
          "different times"),
         ("integrate.rk4_step", lambda f, t, y, h: right_rk4(f, t, y, h) - y, "only the change"),
         ("integrate.rk4_step", right_euler, "one Euler step"),
-        ("integrate.dp_error_estimate", lambda K, h: (B - B_HAT) @ K, "left out the step size"),
-        ("integrate.dp_error_estimate", lambda K, h: h * (B_HAT - B) @ K, "sign"),
-        ("integrate.dp_error_estimate", lambda K, h: h * B @ K, "fifth-order increment"),
-        ("integrate.dp_error_estimate", lambda K, h: h * B_HAT @ K, "fourth-order increment"),
-        ("integrate.dp_error_estimate", lambda K, h: h * (B - B_HAT)[:6] @ K[:6],
-         "All seven stages"),
-        ("integrate.error_norm", lambda *a: norm_variant(*a, reduce="max"), "largest scaled"),
-        ("integrate.error_norm", lambda *a: norm_variant(*a, reduce="mean_square"),
-         "square root"),
-        ("integrate.error_norm", lambda *a: norm_variant(*a, reduce="sum"), "number of states"),
-        ("integrate.error_norm", lambda *a: norm_variant(*a, size="old"), "not |y| alone"),
-        ("integrate.error_norm", lambda *a: norm_variant(*a, size="new"), "not |y_new| alone"),
-        ("integrate.error_norm", lambda *a: norm_variant(*a, swap=True), "swapped"),
-        ("integrate.error_norm", lambda e, y, yn, r, a: np.sqrt(np.mean(e**2)),
-         "tolerance scale"),
-        ("integrate.next_step", lambda h, n: right_next_step(h, n, exponent=0.25), "1/4"),
-        ("integrate.next_step", lambda h, n: right_next_step(h, n, exponent=-0.2),
-         "exponent is negative"),
-        ("integrate.next_step", lambda h, n: right_next_step(h, n, safety=1.0), "safety factor"),
-        ("integrate.next_step", lambda h, n: right_next_step(h, n) / h, "that is the factor"),
-        ("integrate.next_step", lambda h, n: right_next_step(h, n, clip=False),
-         "between 0.2 and 10"),
+        ("integrate.largest_stable_euler_step",
+         lambda car: float(np.min(2.0 / np.abs(np.linalg.eigvals(car.state_space().A)))),
+         "real eigenvalue only"),
+        ("integrate.largest_stable_euler_step",
+         lambda car: right_largest_stable_step(car) / 2.0, "factor 2"),
+        ("integrate.largest_stable_euler_step",
+         lambda car: 1000.0 * right_largest_stable_step(car), "milliseconds"),
+        ("integrate.observed_order", lambda h, e: right_observed_order(e, h), "axes are swapped"),
+        ("integrate.observed_order", lambda h, e: -right_observed_order(h, e), "sign"),
+        ("integrate.observed_order",
+         lambda h, e: float(np.log(e[-1] / e[0]) / np.log(h[-1] / h[0])), "first and last"),
     ],
 )
 def test_usual_mistakes_get_their_hint(name, wrong, hint):
     message = feedback(name, wrong)
     assert hint.lower() in message.lower(), message
+
+
+def test_the_step_limit_is_where_euler_starts_to_grow():
+    """Independent of the formula: run Euler on the free car just below and above the limit."""
+    for car in (QuarterCar(), HalfCar()):
+        A = car.state_space().A
+        limit = right_largest_stable_step(car)
+        x0 = np.ones(A.shape[0])
+
+        def final_size(h, steps=20_000):
+            x = x0.copy()
+            for _ in range(steps):
+                x = x + h * (A @ x)
+            return np.linalg.norm(x)
+
+        assert final_size(0.98 * limit) < 10.0 * np.linalg.norm(x0)
+        assert final_size(1.02 * limit) > 1e3 * np.linalg.norm(x0)
+
+
+def test_the_observed_orders_are_the_methods_orders():
+    from suspension.grading.integrate import _order_cases
+
+    euler, rk4, _ = _order_cases()
+    assert abs(euler.expected - 1.0) < 0.05 and abs(rk4.expected - 4.0) < 0.2
 
 
 def test_a_step_that_changes_y_in_place_is_reported_in_plain_words():
@@ -112,12 +130,4 @@ def test_a_step_that_changes_y_in_place_is_reported_in_plain_words():
         return y
 
     with pytest.raises(AssertionError, match="raised ValueError"):
-        check("integrate.euler_step", in_place)
-
-
-def test_a_zero_error_norm_needs_the_special_case():
-    def no_special_case(h, norm):
-        return h * min(10.0, max(0.2, 0.9 * norm ** (-0.2)))
-
-    with pytest.raises(AssertionError, match="ZeroDivisionError"):
-        check("integrate.next_step", no_special_case)
+        check("integrate.rk4_step", in_place)

@@ -5,14 +5,21 @@ Every code region between ``### BEGIN SOLUTION`` and ``### END SOLUTION`` is rep
     # YOUR CODE HERE
     raise NotImplementedError()
 
-at the indentation of the ``BEGIN`` marker (the markers of nbgrader, so a lecturer can also run
-nbgrader on ``solutions/``). A title ``# Solutions: ...`` becomes ``# Exercises: ...``. Outputs and execution counts are stripped, cell metadata (nbgrader's
-included) is kept, and the result is written atomically. Running it twice changes nothing.
+at the indentation of the ``BEGIN`` marker, and every region between ``### BEGIN HIDDEN TESTS``
+and ``### END HIDDEN TESTS`` is removed (the markers of nbgrader, so a lecturer can also grade
+with nbgrader). A title ``# Solutions: ...`` becomes ``# Exercises: ...``. Outputs and execution
+counts are stripped, cell metadata (nbgrader's included) is kept, and the result is written
+atomically. Running it twice changes nothing.
+
+For nbgrader, ``--nbgrader COURSE`` writes the *source* notebooks of a course folder,
+``COURSE/source/<chapter>/<chapter>.ipynb``: the solutions and hidden tests kept (nbgrader
+removes them when it generates the student version), the title already ``# Exercises:``.
 
 Usage::
 
     python -m suspension.exercises solutions exercises          # write exercises/
     python -m suspension.exercises --check                      # exit 1 if exercises/ drifted
+    python -m suspension.exercises --nbgrader COURSE            # nbgrader source notebooks
 
 (the folders default to ``solutions`` and ``exercises`` of the current directory).
 """
@@ -33,6 +40,14 @@ END = "### END SOLUTION"
 STUB = ("# YOUR CODE HERE", "raise NotImplementedError()")
 SOLUTION_TITLE, EXERCISE_TITLE = "# Solutions:", "# Exercises:"
 _MARKER = re.compile(r"^(?P<indent>\s*)### (?P<which>BEGIN|END) SOLUTION\s*$")
+_HIDDEN = re.compile(r"^\s*### (?P<which>BEGIN|END) HIDDEN TESTS\s*$")
+NBGRADER_CONFIG = """\
+# nbgrader configuration of the course (written by python -m suspension.exercises --nbgrader)
+c = get_config()  # noqa: F821
+c.CourseDirectory.course_id = "suspension"
+c.ClearSolutions.code_stub = {"python": "# YOUR CODE HERE\\nraise NotImplementedError()"}
+c.ClearSolutions.text_stub = "YOUR ANSWER HERE"
+"""
 
 
 def strip_solution(source: str) -> str:
@@ -63,22 +78,84 @@ def strip_solution(source: str) -> str:
     return "\n".join(lines_out)
 
 
+def strip_hidden_tests(source: str) -> str:
+    """Remove each ``### BEGIN HIDDEN TESTS`` ... ``### END HIDDEN TESTS`` region of a cell.
+
+    Raises
+    ------
+    ValueError
+        If the markers are unbalanced.
+    """
+    lines_out: list[str] = []
+    inside = False
+    for number, line in enumerate(source.splitlines(), start=1):
+        match = _HIDDEN.match(line)
+        if match and (match["which"] == "BEGIN") == inside:
+            raise ValueError(f"line {number}: unbalanced HIDDEN TESTS marker {line.strip()!r}")
+        if match:
+            inside = match["which"] == "BEGIN"
+        elif not inside:
+            lines_out.append(line)
+    if inside:
+        raise ValueError("a ### BEGIN HIDDEN TESTS region is not closed")
+    return "\n".join(lines_out).rstrip("\n")
+
+
+def _retitle(cell: nbformat.NotebookNode) -> None:
+    if cell.cell_type == "markdown" and cell.source.startswith(SOLUTION_TITLE):
+        cell.source = EXERCISE_TITLE + cell.source[len(SOLUTION_TITLE) :]
+
+
 def exercise_notebook(solution: nbformat.NotebookNode) -> nbformat.NotebookNode:
     """The student version of a solution notebook (a new object; the input is not changed)."""
     notebook = nbformat.from_dict(solution)
     for cell in notebook.cells:
         if cell.cell_type == "code":
-            cell.source = strip_solution(cell.source)
+            cell.source = strip_hidden_tests(strip_solution(cell.source))
             cell.outputs = []
             cell.execution_count = None
         elif cell.cell_type == "markdown" and cell.source.startswith(SOLUTION_TITLE):
-            cell.source = EXERCISE_TITLE + cell.source[len(SOLUTION_TITLE) :]
+            _retitle(cell)
         elif cell.cell_type == "markdown" and BEGIN in cell.source:
             cell.source = strip_solution(cell.source).replace(
                 "\n".join(STUB), "YOUR ANSWER HERE"
             )
     notebook.metadata.pop("widgets", None)
     return notebook
+
+
+def nbgrader_source(solution: nbformat.NotebookNode) -> nbformat.NotebookNode:
+    """The nbgrader source version of a solution notebook (a new object).
+
+    Solutions and hidden tests stay (``nbgrader generate_assignment`` removes them); the title
+    becomes ``# Exercises:``, so that the released notebook is not titled "Solutions".
+    """
+    notebook = nbformat.from_dict(solution)
+    for cell in notebook.cells:
+        _retitle(cell)
+        if cell.cell_type == "code":
+            cell.outputs = []
+            cell.execution_count = None
+    notebook.metadata.pop("widgets", None)
+    return notebook
+
+
+def write_nbgrader_course(solutions: Path, course: Path) -> list[Path]:
+    """Write ``course/source/<chapter>/<chapter>.ipynb`` for every solution notebook.
+
+    Also writes ``course/nbgrader_config.py`` when there is none. Returns the notebooks written.
+    """
+    if not solutions.is_dir():
+        raise ValueError(f"solutions folder {str(solutions)!r} does not exist")
+    written = []
+    for source in sorted(solutions.glob("*.ipynb")):
+        target = course / "source" / source.stem / source.name
+        write_atomically(target, render(nbgrader_source(nbformat.read(source, as_version=4))))
+        written.append(target)
+    config = course / "nbgrader_config.py"
+    if not config.exists():
+        write_atomically(config, NBGRADER_CONFIG)
+    return written
 
 
 def render(notebook: nbformat.NotebookNode) -> str:
@@ -139,7 +216,19 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument(
         "--check", action="store_true", help="only compare; exit 1 when exercises/ is stale"
     )
+    parser.add_argument(
+        "--nbgrader", type=Path, metavar="COURSE",
+        help="write nbgrader source notebooks into COURSE/source/<chapter>/ instead",
+    )
     arguments = parser.parse_args(argv)
+    if arguments.nbgrader is not None:
+        try:
+            written = write_nbgrader_course(arguments.solutions, arguments.nbgrader)
+        except ValueError as error:
+            parser.exit(2, f"error: {error}\n")
+        for path in written:
+            print(f"wrote {path}")
+        return 0
     try:
         stale = generate(arguments.solutions, arguments.exercises, check=arguments.check)
     except ValueError as error:

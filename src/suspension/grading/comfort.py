@@ -33,6 +33,18 @@ def _read_only(value) -> np.ndarray:
 # ------------------------------------------------------------------------------ RMS
 
 
+def _hidden_rms_cases():
+    t = np.arange(800) / 800.0
+    cosine = HarmonicRoad([5.0], [0.7], [0.0])
+    road = RandomRoad(length=40.0, step=0.05, roughness="D", seed=8)
+    _, heights = road.profile()
+    return [
+        Case((_read_only(cosine.height(t) - 0.2),), math.sqrt(0.04 + cosine.rms_height**2),
+             "a 5 Hz cosine of amplitude 0.7 on a constant -0.2"),
+        Case((_read_only(heights[:-1]),), road.rms_height, "a class D road over one period"),
+    ]
+
+
 def _rms_cases():
     cases = []
     # A sine of amplitude 2 m/s^2 at 3 Hz, 1000 samples over one second (three whole periods).
@@ -59,6 +71,7 @@ register(
         name="comfort.rms",
         title="Root mean square of a signal",
         cases=_rms_cases,
+        hidden_cases=lambda: _hidden_rms_cases(),
         mistakes=(
             Mistake(
                 lambda expected, x: float(np.std(x)),
@@ -100,6 +113,14 @@ register(
 _BANDS = np.array([0.5, 1.0, 2.0, 4.0, 6.3, 8.0, 12.5, 16.0, 31.5, 80.0])
 
 
+def _hidden_wk_cases():
+    frequencies = np.array([0.8, 3.15, 5.0, 10.0, 20.0, 50.0])
+    return [
+        Case((2.5,), comfort.wk_magnitude(2.5), "f = 2.5 Hz"),
+        Case((_read_only(frequencies),), comfort.wk_magnitude(frequencies), "six frequencies"),
+    ]
+
+
 def _wk_cases():
     return [
         Case((1.0,), comfort.wk_magnitude(1.0), "f = 1 Hz (ISO 2631-1 table 3: 0.482)"),
@@ -124,6 +145,7 @@ register(
         name="comfort.wk_magnitude",
         title="The ISO 2631-1 Wk weighting factor",
         cases=_wk_cases,
+        hidden_cases=lambda: _hidden_wk_cases(),
         mistakes=(
             Mistake(
                 lambda expected, f: comfort.wk_magnitude(np.asarray(f) / TWO_PI),
@@ -163,7 +185,7 @@ register(
 _DT = 2.0**-8  # s: a power of two, so that t = k dt hits t = 1.0 exactly
 
 
-def _objective_vector_cases():
+def _objective_vector_cases(hidden=False):
     raw = (
         (HalfCar(), RandomRoad(length=100.0, roughness="C", velocity=20.0, seed=11), 1.0,
          "the default car, class C road at 20 m/s, RMS after a 1 s run-in"),
@@ -173,6 +195,10 @@ def _objective_vector_cases():
         (HalfCar(), RandomRoad(length=100.0, roughness="B", velocity=30.0, seed=13), 0.0,
          "the default car from t = 0 (no run-in), class B at 30 m/s"),
     )
+    if hidden:
+        raw = ((HalfCar(a=1.1, b=1.5, k3=21_000.0, k4=19_000.0),
+                RandomRoad(length=100.0, roughness="C", velocity=25.0, seed=14), 0.75,
+                "a car with a < b, class C at 25 m/s, run-in 0.75 s"),)
     cases = []
     for car, road, start, label in raw:
         result = simulate(car, road, None, 3.0, _DT, method="exact")
@@ -204,6 +230,7 @@ register(
         name="comfort.objective_vector",
         title="The paper's three objectives from a time history",
         cases=_objective_vector_cases,
+        hidden_cases=lambda: _objective_vector_cases(hidden=True),
         mistakes=(
             Mistake(
                 lambda expected, *args: _objective_variant(*args, sign=-1.0),
@@ -246,7 +273,7 @@ register(
 # ------------------------------------------------- objective vector in the frequency domain
 
 
-def _design_cases():
+def _design_cases(hidden=False):
     car = HalfCar()
     heavy = HalfCar(ms=1250.0, Iy=1100.0, m1=50.0, m2=55.0, k1=210_000.0, k2=230_000.0)
     raw = (
@@ -260,6 +287,10 @@ def _design_cases():
          RandomRoad(length=100.0, roughness="D", velocity=10.0, seed=23), 10.0,
          "a stiff rear spring, class D at 10 m/s"),
     )
+    if hidden:
+        raw = ((np.array([22_000.0, 18_000.0, 1_800.0, 1_500.0]), heavy,
+                RandomRoad(length=100.0, roughness="C", velocity=25.0, seed=24), 25.0,
+                "a middle design on a heavier car, class C at 25 m/s"),)
     cases = []
     for design, vehicle, road, velocity, label in raw:
         expected = objective_matrix(design[None, :], vehicle, road, velocity)[0]
@@ -279,6 +310,7 @@ register(
         name="comfort.design_objectives",
         title="The paper's objectives of a design, in the frequency domain",
         cases=_design_cases,
+        hidden_cases=lambda: _design_cases(hidden=True),
         mistakes=(
             Mistake(
                 lambda expected, design, car, road, v: _rms_of(car.design, car, road, v),
@@ -339,9 +371,17 @@ _LEVELS = (
 )
 
 
-def _label_cases():
+_HIDDEN_LEVELS = (
+    (0.1, "far inside the first band"),
+    (0.63, "inside the overlap 0.5-0.63 m/s^2's top"),
+    (1.6, "inside the overlap 1.25-2.0 m/s^2"),
+    (4.0, "far above 2.5 m/s^2"),
+)
+
+
+def _label_cases(levels=_LEVELS):
     return [Case((a_w,), " / ".join(comfort.comfort_class(a_w)), f"a_w = {a_w} m/s^2, {text}")
-            for a_w, text in _LEVELS]
+            for a_w, text in levels]
 
 
 def _inclusive_top(a_w):
@@ -353,6 +393,7 @@ register(
         name="comfort.comfort_label",
         title="The ISO 2631-1 Annex C comfort label",
         cases=_label_cases,
+        hidden_cases=lambda: _label_cases(_HIDDEN_LEVELS),
         mistakes=(
             Mistake(
                 lambda expected, a_w: comfort.comfort_class(a_w)[0],

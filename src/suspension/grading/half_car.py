@@ -24,11 +24,25 @@ _CARS = (
     ),
 )
 
+# Other cars for nbgrader's hidden tests.
+_HIDDEN_CARS = (
+    (
+        HalfCar(ms=1500.0, Iy=2100.0, m1=55.0, m2=60.0, a=1.35, b=1.45, k1=230_000.0,
+                k2=230_000.0, k3=34_000.0, k4=29_000.0, c1=2_400.0, c2=2_100.0),
+        "an estate car",
+    ),
+    (
+        HalfCar(ms=900.0, Iy=1100.0, m1=35.0, m2=35.0, a=1.05, b=1.25, k1=180_000.0,
+                k2=180_000.0, k3=19_000.0, k4=21_000.0, c1=1_500.0, c2=1_400.0),
+        "a small car whose rear spring wins the coupling",
+    ),
+)
 
-def _stiffness_cases():
+
+def _stiffness_cases(cars=_CARS):
     return [
         Case((car.a, car.b, car.k1, car.k2, car.k3, car.k4), car.matrices()[2], label)
-        for car, label in _CARS
+        for car, label in cars
     ]
 
 
@@ -63,6 +77,7 @@ register(
         name="half_car.stiffness_matrix",
         title="Stiffness matrix of the half-car",
         cases=_stiffness_cases,
+        hidden_cases=lambda: _stiffness_cases(_HIDDEN_CARS),
         mistakes=(
             Mistake(
                 _nose_down,
@@ -99,8 +114,8 @@ register(
 )
 
 
-def _frequency_cases():
-    return [Case((car,), car.natural_frequencies(), label) for car, label in _CARS]
+def _frequency_cases(cars=_CARS):
+    return [Case((car,), car.natural_frequencies(), label) for car, label in cars]
 
 
 def _body_on_fixed_wheels(expected, car):
@@ -119,6 +134,7 @@ register(
         name="half_car.natural_frequencies",
         title="Natural frequencies of the half-car",
         cases=_frequency_cases,
+        hidden_cases=lambda: _frequency_cases(_HIDDEN_CARS),
         mistakes=(
             Mistake(
                 lambda f, car: f * TWO_PI,
@@ -149,10 +165,10 @@ register(
 )
 
 
-def _delay_cases():
+def _delay_cases(cars=_CARS[:2], velocities=(20.0, 8.5)):
     cases = []
-    for car, label in _CARS[:2]:
-        for velocity in (20.0, 8.5):
+    for car, label in cars:
+        for velocity in velocities:
             label_v = f"{label} at {velocity} m/s"
             cases.append(Case((car.a, car.b, velocity), car.rear_delay(velocity), label_v))
     return cases
@@ -163,6 +179,7 @@ register(
         name="half_car.rear_delay",
         title="Delay of the rear wheel",
         cases=_delay_cases,
+        hidden_cases=lambda: _delay_cases(_HIDDEN_CARS, (11.0, 27.5)),
         mistakes=(
             Mistake(
                 lambda tau, a, b, v: v / (a + b),
@@ -194,9 +211,8 @@ def _filter_reference(a, b, velocity, count):
     return HalfCar(a=a, b=b).wheelbase_filter_frequencies(velocity, count)
 
 
-def _filter_cases():
+def _filter_cases(runs=((_CARS[0], 20.0, 4), (_CARS[1], 13.0, 3), (_CARS[0], 30.0, 1))):
     cases = []
-    runs = ((_CARS[0], 20.0, 4), (_CARS[1], 13.0, 3), (_CARS[0], 30.0, 1))
     for (car, label), velocity, count in runs:
         expected = _filter_reference(car.a, car.b, velocity, count)
         cases.append(Case((car.a, car.b, velocity, count), expected, f"{label} at {velocity} m/s"))
@@ -216,6 +232,7 @@ register(
         name="half_car.wheelbase_filter_frequencies",
         title="Wheelbase-filter frequencies of the bounce input",
         cases=_filter_cases,
+        hidden_cases=lambda: _filter_cases(((_HIDDEN_CARS[0], 17.0, 3), (_HIDDEN_CARS[1], 25.0, 2))),
         mistakes=(
             Mistake(
                 lambda f, *args: f * TWO_PI,
@@ -258,10 +275,10 @@ register(
 )
 
 
-def _coupling_cases():
+def _coupling_cases(cars=_CARS):
     return [
         Case((car.a, car.b, car.k3, car.k4), float(car.matrices()[2][0, 1]), label)
-        for car, label in _CARS
+        for car, label in cars
     ]
 
 
@@ -270,6 +287,7 @@ register(
         name="half_car.static_coupling",
         title="Static bounce-pitch coupling K[0, 1]",
         cases=_coupling_cases,
+        hidden_cases=lambda: _coupling_cases(_HIDDEN_CARS),
         mistakes=(
             Mistake(
                 lambda c, a, b, k3, k4: -c,

@@ -1,9 +1,12 @@
 """Autograded tasks of Chapter 4 (Runge-Kutta 45).
 
-The references are the package's own integrator parts (:mod:`suspension.integrate`): one step of
-a tableau by ``rk_step``, the embedded error estimate, the scaled error norm and the step-size
-factor. The mistake models below are deliberately wrong variants, written out so that the hint
-can name what went wrong.
+Four tasks: one of modelling (the quarter-car's first-order equations, the right-hand side every
+integrator of the chapter steps), one of implementation (a classic RK4 step) and two of
+interpretation (the largest stable Euler step read off the eigenvalues, and the order of a
+method read off a convergence study). The references are the package's own parts
+(:mod:`suspension.integrate`, the state-space model of :class:`~suspension.QuarterCar`); the
+mistake models below are deliberately wrong variants, written out so that the hint can name what
+went wrong.
 """
 
 from __future__ import annotations
@@ -53,7 +56,7 @@ def quarter_car_on_a_sine(t, x):
     return _QUARTER_CAR.A @ x + _QUARTER_CAR.B[:, 0] * q
 
 
-def _step_cases():
+def _step_cases(hidden=False):
     cases = [
         (decay, 0.0, [1.0], 0.1, "dy/dt = -2 y from y = 1, h = 0.1 s"),
         (oscillator, 0.0, [1.0, 0.0], 0.05, "a 1 Hz oscillator released from x = 1, h = 0.05 s"),
@@ -62,51 +65,25 @@ def _step_cases():
         (forced, 0.3, [0.5, -1.0], 0.2,
          "dy/dt = cos(3 t) - y at t = 0.3 s (depends on t), h = 0.2 s"),
     ]
+    if hidden:
+        cases = [
+            (oscillator, 1.0, [0.0, 2.0], 0.02, "the oscillator from x' = 2 at t = 1 s"),
+            (forced, 2.0, [1.0], 0.5, "dy/dt = cos(3 t) - y at t = 2 s, h = 0.5 s"),
+            (quarter_car_on_a_sine, 0.0, [0.0, 0.0, 0.0, 0.0], 0.01,
+             "the quarter-car at rest on a road sine, h = 10 ms"),
+        ]
     return [(fun, t, *_read_only(y), h, label) for fun, t, y, h, label in cases]
 
 
-def _reference_step(tableau):
+def _reference_step(tableau, hidden=False):
     def cases():
         out = []
-        for fun, t, y, h, label in _step_cases():
+        for fun, t, y, h, label in _step_cases(hidden):
             y_new, _ = integrate.rk_step(fun, t, y, fun(t, y), h, tableau)
             out.append(Case((fun, t, y, h), y_new, label))
         return out
 
     return cases
-
-
-# --------------------------------------------------------------------------- Euler step
-
-register(
-    Task(
-        name="integrate.euler_step",
-        title="One explicit Euler step",
-        cases=_reference_step(integrate.EULER),
-        mistakes=(
-            Mistake(
-                lambda expected, fun, t, y, h: y + fun(t, y),
-                "You left out the step size: the change over the step is h * f(t, y), "
-                "not f(t, y).",
-            ),
-            Mistake(
-                lambda expected, fun, t, y, h: h * fun(t, y),
-                "That is only the change over the step; add it to y: y + h * f(t, y).",
-            ),
-            Mistake(
-                lambda expected, fun, t, y, h: y + h * fun(t + h, y),
-                "Evaluate the slope at the start of the step, f(t, y), not at t + h.",
-            ),
-            Mistake(
-                lambda expected, fun, t, y, h: y - h * fun(t, y),
-                "Check the sign: y grows along its slope, y_new = y + h * f(t, y).",
-            ),
-        ),
-        rtol=1e-10,
-        atol=1e-14,
-        general_hint="y_new = y + h * fun(t, y): one slope, taken at the start of the step.",
-    )
-)
 
 
 # ---------------------------------------------------------------------------- RK4 step
@@ -129,6 +106,7 @@ register(
         name="integrate.rk4_step",
         title="One classic Runge-Kutta (RK4) step",
         cases=_reference_step(integrate.RK4),
+        hidden_cases=_reference_step(integrate.RK4, hidden=True),
         mistakes=(
             Mistake(
                 lambda expected, fun, t, y, h: _rk4_variant(fun, t, y, h, stage_h=1.0),
@@ -161,208 +139,238 @@ register(
 )
 
 
-# ------------------------------------------------------- Dormand-Prince error estimate
+# ------------------------------------------------- modelling: the quarter-car's equations
 
-_DP = integrate.DORMAND_PRINCE
-_B_HAT = _DP.B - _DP.E
+_CARS = (
+    (QuarterCar(), "the default car"),
+    (QuarterCar(ms=400.0, mu=50.0, ks=30_000.0, cs=2_500.0, kt=250_000.0), "a heavier car"),
+)
+_HIDDEN_CARS = (
+    (QuarterCar(ms=520.0, mu=65.0, ks=42_000.0, cs=3_100.0, kt=300_000.0), "a van corner"),
+)
+_STATES = (
+    ([0.0, 0.0, 0.0, 0.0], 0.02, "at rest, the road 20 mm up"),
+    ([0.01, -0.004, 0.3, -0.8], 0.0, "moving, on a flat road"),
+    ([-0.02, 0.015, -0.1, 0.4], -0.01, "moving, the road 10 mm down"),
+)
 
 
-def _error_cases():
-    car = HalfCar().state_space()
+def _derivative(car, x, q):
+    """dx/dt of the quarter-car from its state-space model (the reference)."""
+    model = car.state_space()
+    return model.A @ x + model.B[:, 0] * q
+
+
+def _derivative_cases(cars=_CARS, states=_STATES):
     cases = []
-    # the stages of real steps: the half-car released from a raised, pitched position
-    x0 = np.array([0.05, 0.02, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0])
-    for h, label in ((0.01, "a 10 ms step"), (0.002, "a 2 ms step")):
-        fun = lambda t, x, A=car.A: A @ x  # noqa: E731
-        _, K = integrate.rk_step(fun, 0.0, x0, fun(0.0, x0), h, _DP)
-        cases.append((K, h, f"the stages of {label} of the half-car released from rest"))
-    rng = np.random.default_rng(4)
-    cases.append((rng.normal(size=(7, 3)), 0.05, "seven random stages of a 3-state problem"))
-    cases.append((np.arange(1.0, 8.0)[:, None], 0.1, "stages k_i = i of a 1-state problem"))
-    out = []
-    for K, h, label in cases:
-        (K,) = _read_only(K)
-        out.append(Case((K, h), integrate.error_estimate(K, h, _DP), label))
-    return out
+    for car, label in cars:
+        for x, q, state_label in states:
+            (x,) = _read_only(x)
+            cases.append(Case((car, x, q), _derivative(car, x, q), f"{label}, {state_label}"))
+    return cases
+
+
+def _derivative_with(car, x, q, tyre_input=True, damper_sign=1.0, masses_swapped=False,
+                     tyre_on_body=False):
+    """The quarter-car's dx/dt with one of the usual modelling mistakes (wrong answers only)."""
+    zs, zu, vs, vu = x
+    spring = car.ks * (zs - zu) + damper_sign * car.cs * (vs - vu)  # force on the body, down
+    tyre = car.kt * (zu - (q if tyre_input else 0.0))
+    ms, mu = (car.mu, car.ms) if masses_swapped else (car.ms, car.mu)
+    body = -spring - (tyre if tyre_on_body else 0.0)
+    wheel = spring - (0.0 if tyre_on_body else tyre)
+    return np.array([vs, vu, body / ms, wheel / mu])
 
 
 register(
     Task(
-        name="integrate.dp_error_estimate",
-        title="The Dormand-Prince error estimate",
-        cases=_error_cases,
+        name="integrate.quarter_car_derivative",
+        title="The quarter-car as a first-order system",
+        cases=_derivative_cases,
+        hidden_cases=lambda: _derivative_cases(_HIDDEN_CARS, _STATES[1:]),
         mistakes=(
             Mistake(
-                lambda expected, K, h: expected / h,
-                "You left out the step size: the estimate is h * sum_i (b_i - b_hat_i) k_i.",
+                lambda expected, car, x, q: expected[2:],
+                "Return all four derivatives: (zs', zu', zs'', zu''). The first two are the "
+                "velocities, which are part of the state x.",
             ),
             Mistake(
-                lambda expected, K, h: -expected,
-                "Check the sign: take B - B_HAT (fifth-order minus fourth-order weights).",
+                lambda expected, car, x, q: _derivative_with(car, x, q, tyre_input=False),
+                "The road is missing: the tyre spring is compressed by zu - q, not by zu alone.",
             ),
             Mistake(
-                lambda expected, K, h: h * (_DP.B @ K),
-                "That is the fifth-order increment h * sum b_i k_i; the error estimate uses the "
-                "difference of the two sets of weights, B - B_HAT.",
+                lambda expected, car, x, q: _derivative_with(car, x, q, damper_sign=-1.0),
+                "Check the sign of the damper force: like the spring it opposes the relative "
+                "motion, so the body feels -ks (zs - zu) - cs (zs' - zu').",
             ),
             Mistake(
-                lambda expected, K, h: h * (_B_HAT @ K),
-                "That is the fourth-order increment; the error estimate is the difference "
-                "h * (B - B_HAT) @ K.",
+                lambda expected, car, x, q: _derivative_with(car, x, q, masses_swapped=True),
+                "The masses are swapped: the body ms carries the suspension force, the wheel mu "
+                "the suspension and the tyre forces.",
             ),
             Mistake(
-                lambda expected, K, h: h * (_DP.E[:6] @ K[:6]),
-                "All seven stages count: the last weight of B - B_HAT is -1/40 (the FSAL stage).",
+                lambda expected, car, x, q: _derivative_with(car, x, q, tyre_on_body=True),
+                "The tyre spring acts on the wheel, between the wheel and the road, not on the "
+                "body.",
+            ),
+            Mistake(
+                lambda expected, car, x, q: np.concatenate([expected[2:], expected[:2]]),
+                "Keep the order of the state: velocities first (they are dzs/dt and dzu/dt), "
+                "then the accelerations.",
             ),
         ),
         rtol=1e-9,
-        atol=1e-18,
-        unit="(state units)",
-        general_hint="error = h * (B - B_HAT) @ K, with K of shape (7, n): one stage per row.",
+        atol=1e-12,
+        unit="(m/s, m/s, m/s^2, m/s^2)",
+        general_hint="ms zs'' = -ks (zs - zu) - cs (zs' - zu'); "
+        "mu zu'' = ks (zs - zu) + cs (zs' - zu') - kt (zu - q).",
     )
 )
 
 
-# ------------------------------------------------------------------ scaled error norm
+# ------------------------------------------------ interpretation: the stable Euler step
 
 
-def _norm_cases():
-    raw = [
-        ([1e-7, -2e-7], [0.01, -0.02], [0.011, -0.019], 1e-3, 1e-6,
-         "two states, rtol 1e-3, atol 1e-6"),
-        ([2e-8, 5e-9, -1e-8, 3e-9], [0.05, 0.001, -0.2, 0.0], [0.02, 0.002, -0.25, 1e-4], 1e-6,
-         1e-9, "four states whose size changes over the step, rtol 1e-6, atol 1e-9"),
-        ([1e-5, 1e-5, 1e-5], [1.0, 0.0, -3.0], [2.0, 0.0, -1.0], 1e-4, [1e-6, 1e-5, 1e-3],
-         "one absolute tolerance per state"),
-        ([0.0, 0.0], [1.0, 2.0], [1.0, 2.0], 1e-6, 1e-9, "an exact step: zero error"),
-    ]
-    out = []
-    for error, y, y_new, rtol, atol, label in raw:
-        error, y, y_new, atol_a = _read_only(error, y, y_new, atol)
-        atol_arg = float(atol) if np.ndim(atol) == 0 else atol_a
-        value = integrate.error_norm(error, y, y_new, rtol, atol_arg)
-        out.append(Case((error, y, y_new, rtol, atol_arg), value, label))
-    return out
+def _largest_stable_step(car):
+    """The largest h with |1 + h s| <= 1 for every eigenvalue s of the car (the reference)."""
+    s = np.linalg.eigvals(car.state_space().A)
+    return float(max(0.0, np.min(-2.0 * s.real / np.abs(s) ** 2)))
 
 
-def _norm_variant(error, y, y_new, rtol, atol, size=None, reduce="rms", swap=False):
-    size = np.maximum(np.abs(y), np.abs(y_new)) if size is None else size
-    scale = (rtol + atol * size) if swap else (atol + rtol * size)
-    ratio = np.asarray(error) / scale
-    if reduce == "max":
-        return float(np.max(np.abs(ratio)))
-    if reduce == "mean_square":
-        return float(np.mean(ratio**2))
-    if reduce == "sum":
-        return float(np.sqrt(np.sum(ratio**2)))
-    return float(np.sqrt(np.mean(ratio**2)))
-
-
-register(
-    Task(
-        name="integrate.error_norm",
-        title="The scaled error norm",
-        cases=_norm_cases,
-        mistakes=(
-            Mistake(
-                lambda expected, e, y, yn, r, a: _norm_variant(e, y, yn, r, a, reduce="max"),
-                "That is the largest scaled error; the norm here is the root mean square "
-                "sqrt(mean((error / scale)**2)).",
-            ),
-            Mistake(
-                lambda expected, e, y, yn, r, a: _norm_variant(
-                    e, y, yn, r, a, reduce="mean_square"),
-                "Take the square root of the mean of the squares.",
-            ),
-            Mistake(
-                lambda expected, e, y, yn, r, a: _norm_variant(e, y, yn, r, a, reduce="sum"),
-                "Divide by the number of states: the mean of the squares, not their sum, so the "
-                "norm does not grow with the size of the system.",
-            ),
-            Mistake(
-                lambda expected, e, y, yn, r, a: _norm_variant(e, y, yn, r, a, size=np.abs(y)),
-                "The scale uses the larger of |y| and |y_new| for each state, "
-                "np.maximum(np.abs(y), np.abs(y_new)), not |y| alone.",
-            ),
-            Mistake(
-                lambda expected, e, y, yn, r, a: _norm_variant(e, y, yn, r, a, size=np.abs(yn)),
-                "The scale uses the larger of |y| and |y_new| for each state, not |y_new| alone.",
-            ),
-            Mistake(
-                lambda expected, e, y, yn, r, a: _norm_variant(e, y, yn, r, a, swap=True),
-                "rtol and atol are swapped: scale = atol + rtol * max(|y|, |y_new|).",
-            ),
-            Mistake(
-                lambda expected, e, y, yn, r, a: float(np.sqrt(np.mean(np.asarray(e) ** 2))),
-                "Divide each error by its tolerance scale atol + rtol * max(|y|, |y_new|) first.",
-            ),
-        ),
-        rtol=1e-9,
-        atol=1e-15,
-        unit="(dimensionless)",
-        general_hint="scale = atol + rtol * np.maximum(np.abs(y), np.abs(y_new)); "
-        "norm = sqrt(mean((error / scale)**2)).",
-    )
+_STABILITY_CARS = (
+    (QuarterCar(), "the default quarter-car"),
+    (QuarterCar(ms=400.0, mu=50.0, ks=30_000.0, cs=2_500.0, kt=250_000.0), "a heavier car"),
+    (QuarterCar(cs=4_000.0), "the default car with a very hard damper"),
+    (HalfCar(), "the default half-car"),
+)
+_HIDDEN_STABILITY_CARS = (
+    (QuarterCar(ms=180.0, mu=28.0, ks=11_000.0, cs=900.0, kt=140_000.0), "a small car"),
+    (HalfCar(c1=3_000.0, c2=2_600.0), "a half-car with hard dampers"),
 )
 
 
-# --------------------------------------------------------------------- step-size update
+def _stability_cases(cars=_STABILITY_CARS):
+    return [Case((car,), _largest_stable_step(car), label) for car, label in cars]
 
 
-def _next_step_cases():
-    raw = [
-        (0.01, 0.5, "h = 10 ms, norm 0.5: a little room, grow the step"),
-        (0.004, 3.0, "h = 4 ms, norm 3: rejected, shrink the step"),
-        (0.02, 0.8, "h = 20 ms, norm 0.8"),
-        (0.001, 1e-9, "h = 1 ms, norm 1e-9: far too accurate, growth limited to x10"),
-        (0.05, 1e6, "h = 50 ms, norm 1e6: far too large, shrinking limited to x0.2"),
-        (0.003, 0.0, "h = 3 ms, norm 0: an exact step, grow by the largest factor"),
-    ]
-    order = _DP.error_order
-    return [Case((h, norm), h * integrate.step_factor(norm, order), label)
-            for h, norm, label in raw]
-
-
-def _factor_variant(h, norm, exponent=0.2, safety=integrate.SAFETY, clip=True, times_h=True):
-    factor = safety * norm ** (-exponent) if norm > 0 else np.inf
-    if clip:
-        factor = min(integrate.MAX_FACTOR, max(integrate.MIN_FACTOR, factor))
-    return h * factor if times_h else factor
+def _eigenvalues(car):
+    return np.linalg.eigvals(car.state_space().A)
 
 
 register(
     Task(
-        name="integrate.next_step",
-        title="The next step size",
-        cases=_next_step_cases,
+        name="integrate.largest_stable_euler_step",
+        title="The largest stable Euler step",
+        cases=_stability_cases,
+        hidden_cases=lambda: _stability_cases(_HIDDEN_STABILITY_CARS),
         mistakes=(
             Mistake(
-                lambda expected, h, norm: _factor_variant(h, norm, exponent=0.25),
-                "Wrong exponent: the error of the embedded fourth-order solution grows like "
-                "h**5, so the factor is norm**(-1/5), not norm**(-1/4).",
+                lambda expected, car: float(np.min(2.0 / np.abs(_eigenvalues(car)))),
+                "2 / |s| is the limit for a real eigenvalue only. These eigenvalues are "
+                "complex: |1 + h s|^2 <= 1 gives h <= -2 Re(s) / |s|^2.",
             ),
             Mistake(
-                lambda expected, h, norm: _factor_variant(h, norm, exponent=-0.2),
-                "The exponent is negative: a large error (norm > 1) must shrink the step.",
+                lambda expected, car: float(np.max(-2.0 * _eigenvalues(car).real
+                                                   / np.abs(_eigenvalues(car)) ** 2)),
+                "That step is stable for one mode only: every mode must stay bounded, so take "
+                "the smallest limit over all eigenvalues.",
             ),
             Mistake(
-                lambda expected, h, norm: _factor_variant(h, norm, safety=1.0),
-                "Multiply by the safety factor 0.9, so that the next step is likely accepted.",
+                lambda expected, car: float(np.min(-_eigenvalues(car).real
+                                                   / np.abs(_eigenvalues(car)) ** 2)),
+                "The factor 2 is missing: |1 + h s|^2 = 1 + 2 h Re(s) + h^2 |s|^2 <= 1 gives "
+                "h <= -2 Re(s) / |s|^2.",
             ),
             Mistake(
-                lambda expected, h, norm: _factor_variant(h, norm, times_h=False),
-                "That is the factor; the task asks for the new step size h * factor.",
-            ),
-            Mistake(
-                lambda expected, h, norm: _factor_variant(h, norm, clip=False),
-                "Limit the change: the factor must stay between 0.2 and 10 "
-                "(min(10, max(0.2, factor))).",
+                lambda expected, car: 1000.0 * expected,
+                "Give the step in seconds, not milliseconds.",
             ),
         ),
-        rtol=1e-9,
-        atol=1e-15,
+        rtol=1e-6,
+        atol=1e-12,
         unit="s",
-        general_hint="h_new = h * min(10, max(0.2, 0.9 * norm**(-1/5))), and 10 * h when "
-        "norm == 0.",
+        general_hint="Euler multiplies each mode by 1 + h s per step: it stays bounded when "
+        "|1 + h s| <= 1 for every eigenvalue s of A = car.state_space().A.",
+    )
+)
+
+
+# ---------------------------------------------- interpretation: the order of a method
+
+
+def _observed_order(h, errors):
+    """Least-squares slope of log(error) against log(h) (the reference)."""
+    return float(np.polyfit(np.log(h), np.log(errors), 1)[0])
+
+
+def _convergence_study(tableau, fun, y0, t_end, exact, steps):
+    """Errors at t_end of fixed steps of ``tableau`` (the package's rk_step)."""
+    errors = []
+    for n in steps:
+        h, t, y = t_end / n, 0.0, np.array(y0, dtype=float)
+        for _ in range(n):
+            y, _ = integrate.rk_step(fun, t, y, fun(t, y), h, tableau)
+            t += h
+        errors.append(float(np.max(np.abs(y - exact))))
+    return np.array([t_end / n for n in steps]), np.array(errors)
+
+
+def _order_cases(hidden=False):
+    exact = np.exp(-2.0)
+    runs = [
+        (integrate.EULER, (10, 20, 40, 80, 160), "Euler on dy/dt = -2 y over 1 s"),
+        (integrate.RK4, (5, 10, 20, 40), "RK4 on dy/dt = -2 y over 1 s"),
+    ]
+    if hidden:
+        runs = [(integrate.RK4, (4, 8, 16, 32, 64), "RK4 on dy/dt = -2 y, five step sizes")]
+    cases = []
+    for tableau, steps, label in runs:
+        h, errors = _convergence_study(tableau, decay, [1.0], 1.0, exact, steps)
+        cases.append(Case(_read_only(h, errors), _observed_order(h, errors), label))
+    # a measured study with scatter: the points do not lie on one line
+    h = np.array([0.1, 0.05, 0.02, 0.01, 0.005])
+    scatter = np.array([1.3, 0.8, 1.1, 0.7, 1.2]) if not hidden else np.array([0.9, 1.4, 1.0,
+                                                                                0.8, 1.1])
+    errors = 3.0 * h**2 * scatter
+    cases.append(Case(_read_only(h, errors), _observed_order(h, errors),
+                      "a measured study with scatter (fit all points)"))
+    return cases
+
+
+def _two_point_order(expected, h, errors):
+    return float(np.log(errors[-1] / errors[0]) / np.log(h[-1] / h[0]))
+
+
+register(
+    Task(
+        name="integrate.observed_order",
+        title="The order of a method from a convergence study",
+        cases=_order_cases,
+        hidden_cases=lambda: _order_cases(hidden=True),
+        mistakes=(
+            Mistake(
+                lambda expected, h, errors: float(np.polyfit(np.log(errors), np.log(h), 1)[0]),
+                "The axes are swapped: fit log(error) as a function of log(h); the slope "
+                "of error ~ C h^p is p.",
+            ),
+            Mistake(
+                lambda expected, h, errors: -expected,
+                "Check the sign: the error falls as h falls, so the slope of log(error) "
+                "against log(h) is positive.",
+            ),
+            Mistake(
+                lambda expected, h, errors: float(np.polyfit(h, np.log(errors), 1)[0]),
+                "Take the logarithm of both: error = C h^p is a straight line of slope p in "
+                "log(error) against log(h).",
+            ),
+            Mistake(
+                _two_point_order,
+                "That is the slope between the first and last points only: fit a straight "
+                "line through all of them (least squares, np.polyfit(..., 1)).",
+            ),
+        ),
+        rtol=1e-6,
+        general_hint="Fit log(error) = p log(h) + log(C) through all points by least squares; "
+        "return the slope p.",
     )
 )

@@ -114,10 +114,17 @@ def _fronts_as_tuple(fronts):
     return tuple(np.asarray(front, dtype=int) for front in fronts)
 
 
-def _sort_cases():
+_HIDDEN_SORT_SETS = (
+    ([[3, 1], [1, 3], [2, 2], [4, 4], [2, 5], [5, 2], [6, 6]], "seven points, three fronts"),
+    ([[1, 1, 1], [1, 1, 1], [2, 2, 2], [0, 3, 1]], "three objectives with a duplicate"),
+    ([[9.0, 0.5], [0.5, 9.0]], "two non-dominated points"),
+)
+
+
+def _sort_cases(table=_SORT_SETS):
     return [
         Case((np.array(F, dtype=float),), _fronts_as_tuple(fast_non_dominated_sort(F)[0]), label)
-        for F, label in _SORT_SETS
+        for F, label in table
     ]
 
 
@@ -156,6 +163,7 @@ register(
         name="multiobjective.non_dominated_fronts",
         title="Non-dominated sorting into fronts",
         cases=_sort_cases,
+        hidden_cases=lambda: _sort_cases(_HIDDEN_SORT_SETS),
         mistakes=(
             Mistake(
                 lambda expected, F: _fronts_as_tuple(fast_non_dominated_sort(-F)[0]),
@@ -213,9 +221,17 @@ _FRONTS = (
 )
 
 
-def _crowding_cases():
+_HIDDEN_FRONTS = (
+    ([[0.0, 2.0], [0.3, 1.1], [0.5, 0.7], [1.2, 0.2], [2.0, 0.0]], "five points, shuffled gaps"),
+    ([[5.0, 1.0, 3.0], [1.0, 5.0, 2.0], [3.0, 3.0, 1.0], [2.0, 4.0, 4.0]],
+     "four points, three objectives"),
+    ([[0.4, 0.6]], "one point"),
+)
+
+
+def _crowding_cases(table=_FRONTS):
     return [
-        Case((np.array(F),), crowding_distance(F), label) for F, label in _FRONTS
+        Case((np.array(F),), crowding_distance(F), label) for F, label in table
     ]
 
 
@@ -244,6 +260,7 @@ register(
         name="multiobjective.crowding_distance",
         title="Crowding distance",
         cases=_crowding_cases,
+        hidden_cases=lambda: _crowding_cases(_HIDDEN_FRONTS),
         mistakes=(
             Mistake(
                 lambda expected, F: _crowding_with(F, boundary=0.0),
@@ -404,10 +421,17 @@ def _sbx_reference(y1, y2, lower, upper, eta, u):
     return float(c1[0]), float(c2[0])
 
 
-def _sbx_cases():
+_HIDDEN_SBX = (
+    (0.1, 0.15, 0.0, 1.0, 20.0, 0.3, "close parents near the lower bound, u < 0.5"),
+    (2_000.0, 2_900.0, 500.0, 3_000.0, 5.0, 0.95, "a damper near the upper bound, u near 1"),
+    (-1.0, 1.0, -2.0, 2.0, 1.0, 0.6, "a symmetric interval, eta = 1"),
+)
+
+
+def _sbx_cases(table=_SBX):
     return [
         Case((y1, y2, lower, upper, eta, u), _sbx_reference(y1, y2, lower, upper, eta, u), label)
-        for y1, y2, lower, upper, eta, u, label in _SBX
+        for y1, y2, lower, upper, eta, u, label in table
     ]
 
 
@@ -438,6 +462,7 @@ register(
         name="multiobjective.sbx_pair",
         title="The two children of bounded SBX",
         cases=_sbx_cases,
+        hidden_cases=lambda: _sbx_cases(_HIDDEN_SBX),
         mistakes=(
             Mistake(
                 lambda expected, *args: _sbx_wrong(*args, bounded=False),
@@ -501,10 +526,16 @@ _HYPERVOLUME_SETS = (
 )
 
 
-def _hypervolume_cases():
+_HIDDEN_HYPERVOLUME_SETS = (
+    ([[2.0, 1.0], [1.0, 2.0], [1.5, 1.5], [3.0, 3.0]], (3.5, 3.0), "four points, one dominated"),
+    ([[0.1, 0.9], [0.9, 0.1], [0.5, 0.5], [1.2, 0.0]], (1.0, 1.0), "one point beyond ref"),
+)
+
+
+def _hypervolume_cases(table=_HYPERVOLUME_SETS):
     return [
         Case((np.array(F), np.array(ref)), hypervolume(F, ref), label)
-        for F, ref, label in _HYPERVOLUME_SETS
+        for F, ref, label in table
     ]
 
 
@@ -524,6 +555,7 @@ register(
         name="multiobjective.hypervolume_2d",
         title="Hypervolume of a 2-D front",
         cases=_hypervolume_cases,
+        hidden_cases=lambda: _hypervolume_cases(_HIDDEN_HYPERVOLUME_SETS),
         mistakes=(
             Mistake(
                 lambda expected, F, ref: float(

@@ -16,10 +16,16 @@ _CARS = (
     (QuarterCar(ms=250.0, mu=40.0, ks=15_000.0, cs=0.0, kt=180_000.0), "a light car with no damper"),
 )
 
+# Other cars for nbgrader's hidden tests (never shown in feedback of the visible checks).
+_HIDDEN_CARS = (
+    (QuarterCar(ms=520.0, mu=65.0, ks=42_000.0, cs=3_100.0, kt=300_000.0), "a van corner"),
+    (QuarterCar(ms=180.0, mu=28.0, ks=11_000.0, cs=900.0, kt=140_000.0), "a small car"),
+)
 
-def _mass_stiffness_cases():
+
+def _mass_stiffness_cases(cars=_CARS):
     cases = []
-    for car, label in _CARS:
+    for car, label in cars:
         M, _, K, _ = car.matrices()
         cases.append(Case((car.ms, car.mu, car.ks, car.kt), (M, K), label))
     return cases
@@ -49,6 +55,7 @@ register(
         name="quarter_car.mass_and_stiffness",
         title="Mass and stiffness matrices",
         cases=_mass_stiffness_cases,
+        hidden_cases=lambda: _mass_stiffness_cases(_HIDDEN_CARS),
         mistakes=(
             Mistake(_without_tyre, "K[1, 1] must hold both springs on the wheel: ks + kt."),
             Mistake(
@@ -71,10 +78,10 @@ def _frequencies_without_tyre(expected, ms, mu, ks, kt):
     return np.sqrt(omega_squared) / TWO_PI
 
 
-def _frequency_cases():
+def _frequency_cases(cars=_CARS):
     return [
         Case((car.ms, car.mu, car.ks, car.kt), car.natural_frequencies(), label)
-        for car, label in _CARS
+        for car, label in cars
     ]
 
 
@@ -83,6 +90,7 @@ register(
         name="quarter_car.natural_frequencies",
         title="Natural frequencies of the quarter-car",
         cases=_frequency_cases,
+        hidden_cases=lambda: _frequency_cases(_HIDDEN_CARS),
         mistakes=(
             Mistake(
                 lambda f, *a: f * TWO_PI,
@@ -106,8 +114,8 @@ register(
 )
 
 
-def _damping_cases():
-    return [(Case((car,), float(car.damping_ratios()[0]), label)) for car, label in _CARS]
+def _damping_cases(cars=_CARS):
+    return [(Case((car,), float(car.damping_ratios()[0]), label)) for car, label in cars]
 
 
 register(
@@ -115,6 +123,7 @@ register(
         name="quarter_car.body_damping_ratio",
         title="Damping ratio of the body mode",
         cases=_damping_cases,
+        hidden_cases=lambda: _damping_cases(_HIDDEN_CARS),
         mistakes=(
             Mistake(
                 lambda z, car: car.cs / (2.0 * np.sqrt(car.ks * car.ms)),
@@ -138,10 +147,10 @@ register(
 )
 
 
-def _transmissibility_cases():
+def _transmissibility_cases(cars=_CARS[:2], frequencies=(0.5, 1.25, 4.0, 11.0)):
     cases = []
-    for car, label in _CARS[:2]:
-        for frequency in (0.5, 1.25, 4.0, 11.0):
+    for car, label in cars:
+        for frequency in frequencies:
             value = float(car.transmissibility(frequency))
             cases.append(Case((car, frequency), value, f"{label} at {frequency} Hz"))
     return cases
@@ -152,6 +161,7 @@ register(
         name="quarter_car.transmissibility",
         title="Transmissibility |zs / q|",
         cases=_transmissibility_cases,
+        hidden_cases=lambda: _transmissibility_cases(_HIDDEN_CARS, (0.8, 2.7, 9.0)),
         mistakes=(
             Mistake(
                 lambda value, car, f: float(car.transmissibility(f / TWO_PI)),

@@ -17,9 +17,11 @@ from suspension.road import (
 TWO_PI = 2.0 * np.pi
 
 
-def _class_cases():
+def _class_cases(hidden=False):
     letters = (("A", "class A"), ("C", "class C"), ("e", "class E written in lower case"),
                ("H", "class H"))
+    if hidden:
+        letters = (("B", "class B"), ("d", "class D written in lower case"), ("G", "class G"))
     return [Case((letter,), iso8608_gd(letter), label) for letter, label in letters]
 
 
@@ -28,6 +30,7 @@ register(
         name="road.class_gd",
         title="Gd(n0) of an ISO 8608 class",
         cases=_class_cases,
+        hidden_cases=lambda: _class_cases(hidden=True),
         mistakes=(
             Mistake(
                 lambda gd, letter: 2.0 * gd,
@@ -70,13 +73,18 @@ register(
 )
 
 
-def _amplitude_cases():
+def _amplitude_cases(hidden=False):
     road = RandomRoad(length=100.0, step=0.1, min_wavelength=1.0, max_wavelength=20.0)
     runs = (
         (iso8608_gd("C"), np.array([0.02, 0.1, 0.5, 2.0]), 0.004, "class C, four wavenumbers"),
         (iso8608_gd("A"), np.array([0.1]), 0.01, "class A at n0 itself"),
         (3e-4, road.wavenumbers, road.delta_n, "Gd(n0) = 3e-4 m^3 on a 100 m road's harmonics"),
     )
+    if hidden:
+        runs = (
+            (iso8608_gd("D"), np.array([0.05, 0.25, 1.0]), 0.01, "class D, three wavenumbers"),
+            (iso8608_gd("B"), road.wavenumbers[::7], road.delta_n, "class B, every 7th harmonic"),
+        )
     return [
         Case((gd, n, dn), iso8608_amplitudes(n, dn, gd), label) for gd, n, dn, label in runs
     ]
@@ -87,6 +95,7 @@ register(
         name="road.harmonic_amplitude",
         title="Amplitude of a harmonic from the PSD",
         cases=_amplitude_cases,
+        hidden_cases=lambda: _amplitude_cases(hidden=True),
         mistakes=(
             Mistake(
                 lambda A, gd, n, dn: A / np.sqrt(2.0),
@@ -126,12 +135,15 @@ register(
 )
 
 
-def _rms_cases():
+def _rms_cases(hidden=False):
     runs = (
         (iso8608_gd("C"), 0.5, 50.0, "class C, 0.5 m to 50 m"),
         (iso8608_gd("E"), 0.1, 100.0, "class E, 0.1 m to 100 m"),
         (1e-5, 2.0, 3.0, "a narrow band, 2 m to 3 m"),
     )
+    if hidden:
+        runs = ((iso8608_gd("B"), 1.0, 30.0, "class B, 1 m to 30 m"),
+                (2e-4, 0.25, 8.0, "Gd(n0) = 2e-4 m^3, 0.25 m to 8 m"))
     return [
         Case((gd, low, high), iso8608_rms_height(gd, low, high), label)
         for gd, low, high, label in runs
@@ -143,6 +155,7 @@ register(
         name="road.rms_height",
         title="RMS road height of a band of wavelengths",
         cases=_rms_cases,
+        hidden_cases=lambda: _rms_cases(hidden=True),
         mistakes=(
             Mistake(
                 lambda rms, gd, low, high: rms**2,
@@ -171,7 +184,7 @@ register(
 )
 
 
-def _input_cases():
+def _input_cases(hidden=False):
     two_waves = HarmonicRoad([0.05, 0.3], [0.02, 0.004], [0.3, 2.0])
     random = RandomRoad(length=60.0, step=0.1, min_wavelength=1.0, max_wavelength=30.0, seed=3)
     t = np.linspace(0.0, 2.0, 41)
@@ -180,6 +193,9 @@ def _input_cases():
         (two_waves, t[:7], 1.3, 1.3, 8.0, "two harmonics, a = b = 1.3 m at 8 m/s"),
         (random, t, 1.2, 1.6, 25.0, "a random road, a = 1.2 m, b = 1.6 m at 25 m/s"),
     )
+    if hidden:
+        runs = ((two_waves, t[::3], 1.4, 1.1, 13.0, "two harmonics, a = 1.4 m, b = 1.1 m"),
+                (random, t[:15], 1.0, 1.7, 31.0, "a random road at 31 m/s"))
     return [
         Case((road, times, a, b, v), road.wheel_inputs(times, v, wheelbase=a + b), label)
         for road, times, a, b, v, label in runs
@@ -195,6 +211,7 @@ register(
         name="road.wheel_inputs",
         title="Front and rear wheel inputs",
         cases=_input_cases,
+        hidden_cases=lambda: _input_cases(hidden=True),
         mistakes=(
             Mistake(
                 lambda q, road, t, a, b, v: (q[0], q[0]),
@@ -230,9 +247,11 @@ register(
 )
 
 
-def _band_cases():
+def _band_cases(hidden=False):
     runs = ((0.5, 50.0, 20.0, "0.5-50 m at 20 m/s"), (0.1, 100.0, 30.0, "0.1-100 m at 30 m/s"),
             (1.0, 10.0, 8.3, "1-10 m at 8.3 m/s"))
+    if hidden:
+        runs = ((0.2, 40.0, 15.0, "0.2-40 m at 15 m/s"), (2.0, 25.0, 33.0, "2-25 m at 33 m/s"))
     cases = []
     for low, high, v, label in runs:
         road = RandomRoad(length=high, step=low / 2, min_wavelength=low, max_wavelength=high,
@@ -246,6 +265,7 @@ register(
         name="road.temporal_band",
         title="Temporal frequency band of a road at speed v",
         cases=_band_cases,
+        hidden_cases=lambda: _band_cases(hidden=True),
         mistakes=(
             Mistake(
                 lambda band, low, high, v: (band[1], band[0]),
