@@ -2,7 +2,7 @@
 
 The right answers are written here the way a student would, from the chapter's equations, with
 the package's model pieces (rms_response) but not the functions that give the checker its
-reference values (objective_matrix, default_bounds, knee_point, read_text).
+reference values (dominates, default_bounds, knee_point, read_text).
 """
 
 import numpy as np
@@ -12,12 +12,12 @@ from conftest import feedback
 import suspension
 
 
-def right_objectives(designs, car, road, order=(0, 1, 2), scale=(1.0, 1.0, 1.0),
-                     names=("body_acceleration", "travel_front", "travel_rear"), own_design=False):
-    used = np.repeat(car.design[None], len(designs), axis=0) if own_design else designs
-    rms = suspension.rms_response(car, road, designs=used)
-    columns = [rms[names[k]] * scale[k] for k in order]
-    return np.column_stack(columns)
+def right_beating(F, f_car, rule="dominates"):
+    F, f_car = np.asarray(F), np.asarray(f_car)
+    no_worse, better = np.all(F <= f_car, axis=1), np.any(F < f_car, axis=1)
+    rows = {"dominates": no_worse & better, "any": better, "all strict": np.all(F < f_car, axis=1),
+            "car dominates": np.all(F >= f_car, axis=1) & np.any(F > f_car, axis=1)}[rule]
+    return [i for i in range(len(F)) if rows[i]]
 
 
 def right_bounds(car, swap=False, omega=2 * np.pi, two=2.0, upper_spring="stiff", transpose=False,
@@ -98,7 +98,7 @@ def right_best(F, limit, rule="right"):
 
 
 RIGHT = {
-    "optimizing.objectives": right_objectives,
+    "optimizing.designs_beating_the_car": right_beating,
     "optimizing.design_bounds": right_bounds,
     "optimizing.knee": right_knee,
     "optimizing.read_results": right_read_results,
@@ -112,21 +112,29 @@ hint_of = feedback
 @pytest.mark.parametrize(
     ("wrong", "hint"),
     [
-        (lambda d, c, r: right_objectives(d, c, r).T, "shape (N, 3)"),
-        (lambda d, c, r: right_objectives(d, c, r, order=(1, 2, 0)), "wrong order"),
-        (lambda d, c, r: right_objectives(d, c, r, order=(0, 2, 1)), "swapped"),
-        (lambda d, c, r: right_objectives(d, c, r, scale=(1.0, 1e3, 1e3)), "millimetres"),
-        (lambda d, c, r: right_objectives(d, c, r) ** 2, "mean squares"),
-        (lambda d, c, r: right_objectives(d, c, r, own_design=True), "designs=designs"),
-        (lambda d, c, r: np.column_stack([
-            suspension.objective_matrix(d, c, r, objectives=("body_acceleration_wk",)),
-            right_objectives(d, c, r)[:, 1:]]), "Wk-weighted"),
-        (lambda d, c, r: right_objectives(
-            d, c, r, names=("pitch_acceleration", "travel_front", "travel_rear")), "pitch"),
+        (lambda F, f: right_beating(F, f, "any"), "not enough"),
+        (lambda F, f: right_beating(F, f, "all strict"), "too strict"),
+        (lambda F, f: right_beating(F, f, "car dominates"), "the car beats"),
+        (lambda F, f: [i + 1 for i in right_beating(F, f)], "count from 0"),
     ],
 )
-def test_objective_mistakes_get_their_hints(wrong, hint):
-    assert hint in hint_of("optimizing.objectives", wrong)
+def test_beating_the_car_mistakes_get_their_hints(wrong, hint):
+    assert hint in hint_of("optimizing.designs_beating_the_car", wrong)
+
+
+def test_a_mask_is_not_a_list_of_indices():
+    def mask(F, f_car):
+        return np.all(np.asarray(F) <= f_car, axis=1) & np.any(np.asarray(F) < f_car, axis=1)
+
+    assert "True/False" in hint_of("optimizing.designs_beating_the_car", mask)
+
+
+def test_the_car_on_the_front_is_beaten_by_none_and_worn_dampers_by_several():
+    from suspension.grading.optimizing import _beating_cases
+
+    worn, default, hand, none = _beating_cases()
+    assert len(worn.expected) == 7 and len(default.expected) == 0
+    assert hand.expected.tolist() == [0, 1] and none.expected.size == 0
 
 
 @pytest.mark.parametrize(

@@ -10,6 +10,7 @@ from pathlib import Path
 import pytest
 
 from suspension.grading import NOT_DONE, check, task_names
+from suspension.grading._core import _REGISTRY
 
 TOPICS = sorted(path.stem for path in Path(__file__).parent.glob("test_grading_*.py")
                 if path.stem != "test_grading_tasks")
@@ -42,3 +43,20 @@ def test_untouched_stub_says_not_done_yet(name):
 
     with pytest.raises(AssertionError, match=NOT_DONE):
         check(name, stub)
+
+
+def test_every_task_has_hidden_cases_for_grading():
+    assert [name for name in task_names() if _REGISTRY[name].hidden_cases is None] == []
+
+
+@pytest.mark.parametrize("name", task_names())
+def test_right_answer_passes_the_hidden_cases(name, capsys):
+    check(name, RIGHT[name], hidden=True)
+    assert "passes all" in capsys.readouterr().out
+
+
+@pytest.mark.parametrize("name", task_names())
+def test_hidden_cases_differ_from_the_visible_ones(name):
+    visible = {case.label for case in _REGISTRY[name].cases()}
+    hidden = [case.label for case in _REGISTRY[name].hidden_cases()]
+    assert hidden and not visible.intersection(hidden)

@@ -36,7 +36,7 @@ def _read_only(value) -> np.ndarray:
 def _hidden_rms_cases():
     t = np.arange(800) / 800.0
     cosine = HarmonicRoad([5.0], [0.7], [0.0])
-    road = RandomRoad(length=40.0, step=0.05, roughness="D", seed=8)
+    road = RandomRoad(length=60.0, step=0.05, roughness="D", seed=8)
     _, heights = road.profile()
     return [
         Case((_read_only(cosine.height(t) - 0.2),), math.sqrt(0.04 + cosine.rms_height**2),

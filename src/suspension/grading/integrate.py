@@ -333,7 +333,8 @@ def _order_cases(hidden=False):
                                                                                 0.8, 1.1])
     errors = 3.0 * h**2 * scatter
     cases.append(Case(_read_only(h, errors), _observed_order(h, errors),
-                      "a measured study with scatter (fit all points)"))
+                      "another measured study with scatter" if hidden
+                      else "a measured study with scatter (fit all points)"))
     return cases
 
 

@@ -1,6 +1,7 @@
 """Autograded tasks of Chapter 7 (optimizing the suspension).
 
 Every reference value comes from the package (:func:`suspension.objectives.objective_matrix`,
+:func:`suspension.multiobjective.dominates`,
 :func:`suspension.problem.default_bounds`, :func:`suspension.problem.knee_point`, the
 constraint-domination sort of :mod:`suspension.multiobjective`,
 :func:`suspension.results.format_text` and the fronts it formats); the functions below only model
@@ -17,6 +18,7 @@ import numpy as np
 from suspension.grading._core import Case, Mistake, Task, register
 from suspension.frequency import rms_response
 from suspension.half_car import HalfCar
+from suspension.multiobjective import dominates
 from suspension.objectives import PAPER_OBJECTIVES, objective_matrix
 from suspension.problem import (
     DAMPING_RATIO_BAND,
@@ -46,80 +48,96 @@ def _small_run():
 
 
 # ---------------------------------------------------------------------------------------------
-# Task 1: objectives(designs, car, road) -> (N, 3)
+# Task 1: designs_beating_the_car(F, f_car) -> indices (interpretation of a front)
 # ---------------------------------------------------------------------------------------------
 
 
-def _designs(car: HalfCar, scales) -> np.ndarray:
-    return car.design * np.asarray(scales, dtype=float)
+def _car_objectives(car: HalfCar, road: RandomRoad) -> np.ndarray:
+    """The objective vector of the car as built (its own k3, k4, c1, c2)."""
+    return objective_matrix(car.design[None, :], car, road)[0]
 
 
-def _objective_cases():
-    default = HalfCar()
-    four = _designs(default, [[1, 1, 1, 1], [0.7, 0.8, 0.6, 0.7], [1.5, 1.3, 2.0, 1.8],
-                              [1.0, 1.2, 0.5, 2.5]])
-    two = _designs(_HEAVY, [[1, 1, 1, 1], [0.8, 1.4, 1.6, 0.6]])
-    one = _designs(default, [[0.9, 1.1, 1.3, 0.8]])
-    return [
-        Case((four, default, _ROAD_C), objective_matrix(four, default, _ROAD_C),
-             "four designs of the default car, class C road at 20 m/s"),
-        Case((two, _HEAVY, _ROAD_B), objective_matrix(two, _HEAVY, _ROAD_B),
-             "two designs of a heavier car, class B road at 30 m/s"),
-        Case((one, default, _ROAD_C), objective_matrix(one, default, _ROAD_C),
-             "a single design (N = 1)"),
+def _beating(F, f_car):
+    """Reference: rows of F that dominate f_car (the package's dominance test), ascending."""
+    return np.array([i for i, row in enumerate(np.asarray(F)) if dominates(row, f_car)],
+                    dtype=int)
+
+
+def _beating_cases(hidden=False):
+    run = _small_run()
+    f_default = _car_objectives(HalfCar(), _ROAD_C)
+    f_car = np.array([0.80, 0.0100, 0.0120])
+    hand = np.array([
+        [0.70, 0.0090, 0.0110],   # better in all three
+        [0.80, 0.0095, 0.0110],   # equal comfort, less travel: dominates too
+        [0.80, 0.0100, 0.0120],   # the car itself: equal is not better
+        [0.60, 0.0150, 0.0100],   # more comfortable, but more front travel
+        [0.79, 0.0100, 0.0121],   # a trade-off by a hair
+        [0.90, 0.0080, 0.0080],   # less travel, less comfort
+    ])
+    none = np.array([[0.9, 0.011, 0.013], [1.0, 0.009, 0.013]])
+    f_worn = _car_objectives(HalfCar(c1=700.0, c2=600.0), _ROAD_C)
+    cases = [
+        (np.asarray(run.F), f_worn,
+         "the front of a small run against the default car with worn dampers (seven beat it)"),
+        (np.asarray(run.F), f_default,
+         "the same front against the default car (none beats it: it is near the front)"),
+        (hand, f_car, "six hand-made designs: ties, the car itself, trade-offs"),
+        (none, f_car, "a front where no design beats the car"),
     ]
+    if hidden:
+        f_stiff = _car_objectives(HalfCar(k3=40_000.0, k4=35_000.0), _ROAD_C)
+        cases = [
+            (np.asarray(run.F), f_stiff, "the front against a car with stiff springs"),
+            (hand[::-1].copy(), f_car, "the hand-made designs in reverse order"),
+        ]
+    return [Case((F, f), _beating(F, f), label) for F, f, label in cases]
 
 
-def _ignores_designs(expected, designs, car, road):
-    return np.repeat(objective_matrix(car.design[None], car, road), len(designs), axis=0)
+def _better_in_one(expected, F, f_car):
+    return np.flatnonzero(np.any(np.asarray(F) < f_car, axis=1))
 
 
-def _with(names):
-    return lambda expected, designs, car, road: objective_matrix(designs, car, road,
-                                                                 objectives=names)
+def _better_in_all(expected, F, f_car):
+    return np.flatnonzero(np.all(np.asarray(F) < f_car, axis=1))
 
 
-def _pitch_instead(expected, designs, car, road):
-    pitch = rms_response(car, road, designs=designs, outputs=("pitch_acceleration",))
-    return np.column_stack([pitch["pitch_acceleration"], expected[:, 1:]])
+def _dominated_by_the_car(expected, F, f_car):
+    return np.array([i for i, row in enumerate(np.asarray(F)) if dominates(f_car, row)],
+                    dtype=int)
+
+
+def _not_dominated_by_the_car(expected, F, f_car):
+    return np.array([i for i, row in enumerate(np.asarray(F)) if not dominates(f_car, row)],
+                    dtype=int)
 
 
 register(
     Task(
-        name="optimizing.objectives",
-        title="The objective function",
-        cases=_objective_cases,
+        name="optimizing.designs_beating_the_car",
+        title="The optimized designs that beat the car as built",
+        cases=_beating_cases,
+        hidden_cases=lambda: _beating_cases(hidden=True),
         mistakes=(
-            Mistake(lambda F, *args: F.T,
-                    "Return one row per design and one column per objective: shape (N, 3), not "
-                    "(3, N). np.column_stack([...]) stacks three arrays of N values as columns."),
-            Mistake(lambda F, *args: F[:, [1, 2, 0]],
-                    "The columns are in the wrong order: body acceleration first, then front "
-                    "travel, then rear travel."),
-            Mistake(lambda F, *args: F[:, [0, 2, 1]],
-                    "Front and rear travel are swapped: column 1 is travel_front "
-                    "(zs + a theta - z1), column 2 travel_rear."),
-            Mistake(lambda F, *args: F * np.array([1.0, 1e3, 1e3]),
-                    "The travels look like millimetres. Keep SI units: metres (the optimizer "
-                    "does not care, but every other function of the course expects metres)."),
-            Mistake(lambda F, *args: F**2,
-                    "These are mean squares: rms_response already returns RMS values; do not "
-                    "square them."),
-            Mistake(_ignores_designs,
-                    "Every row is the car's own design: pass designs=designs to rms_response so "
-                    "that each row's (k3, k4, c1, c2) replaces the car's."),
-            Mistake(_with(("body_acceleration_wk", "travel_front", "travel_rear")),
-                    "The first objective is the unweighted RMS body acceleration "
-                    "('body_acceleration'), not the ISO 2631 Wk-weighted one."),
-            Mistake(_pitch_instead,
-                    "That is the pitch acceleration (rad/s^2); the first objective is the "
-                    "vertical body acceleration 'body_acceleration' (m/s^2)."),
+            Mistake(_better_in_one,
+                    "Better in one objective is not enough: a design that buys comfort with "
+                    "more travel does not beat the car. It must be no worse in every objective "
+                    "and better in at least one."),
+            Mistake(_better_in_all,
+                    "Strictly better in every objective is too strict: a design with the same "
+                    "comfort and less travel beats the car too (no worse everywhere, better "
+                    "somewhere)."),
+            Mistake(_dominated_by_the_car,
+                    "These are the designs the car beats: every objective is minimized, so the "
+                    "better design has the smaller values."),
+            Mistake(_not_dominated_by_the_car,
+                    "These are the designs the car does not beat, trade-offs included; the task "
+                    "asks for the designs that beat the car."),
+            Mistake(lambda expected, F, f_car: expected + 1,
+                    "Row indices count from 0."),
         ),
-        rtol=1e-9,
-        unit="(m/s^2, m, m)",
-        general_hint="rms = suspension.rms_response(car, road, designs=designs) gives a dict of "
-                     "arrays; stack rms['body_acceleration'], rms['travel_front'] and "
-                     "rms['travel_rear'] as the three columns.",
+        general_hint="Row i beats the car when all(F[i] <= f_car) and any(F[i] < f_car); "
+                     "return those i in ascending order, as an array of int.",
     )
 )
 
@@ -135,8 +153,14 @@ _BOUND_CARS = (
 )
 
 
-def _bounds_cases():
-    return [Case((car,), default_bounds(car), label) for car, label in _BOUND_CARS]
+_HIDDEN_BOUND_CARS = (
+    (HalfCar(ms=1600.0, a=1.4, b=1.3), "a heavy car, centre of gravity slightly behind the middle"),
+    (HalfCar(ms=700.0, a=0.9, b=1.6), "a light car with most of its weight on the front axle"),
+)
+
+
+def _bounds_cases(cars=_BOUND_CARS):
+    return [Case((car,), default_bounds(car), label) for car, label in cars]
 
 
 def _bounds_from(masses, omega=TWO_PI, factor=2.0, damper_springs=("low", "high")):
@@ -161,6 +185,7 @@ register(
         name="optimizing.design_bounds",
         title="Bounds of the design variables",
         cases=_bounds_cases,
+        hidden_cases=lambda: _bounds_cases(_HIDDEN_BOUND_CARS),
         mistakes=(
             Mistake(lambda B, car: B.T,
                     "Return one (lower, upper) row per variable: shape (4, 2), not (2, 4)."),
@@ -203,6 +228,19 @@ register(
 # ---------------------------------------------------------------------------------------------
 
 
+def _hidden_knee_cases():
+    run = _small_run()
+    t = np.linspace(0.0, 1.0, 15)
+    convex = np.column_stack([t, (1.0 - t) ** 3])
+    scaled = np.column_stack([5.0 + 20.0 * t, 0.03 * (1.0 - t**0.3)])
+    return [
+        Case((np.asarray(run.history[5].F),), knee_point(run.history[5].F),
+             "an early front of a small run"),
+        Case((convex,), knee_point(convex), "a strongly convex two-objective front"),
+        Case((scaled,), knee_point(scaled), "a front with offsets and different scales"),
+    ]
+
+
 def _knee_cases():
     run = _small_run()
     t = np.linspace(0.0, 1.0, 21)
@@ -239,6 +277,7 @@ register(
         name="optimizing.knee",
         title="The knee of a front",
         cases=_knee_cases,
+        hidden_cases=lambda: _hidden_knee_cases(),
         mistakes=(
             Mistake(_knee_with(lambda F: np.linalg.norm(_normalized(F), axis=1)),
                     "An objective with the same value for every design has max - min = 0, and "
@@ -282,7 +321,19 @@ def _stacked(fronts):
             np.vstack([front.X for front in fronts]))
 
 
-def _results_cases():
+def _results_cases(hidden=False):
+    if hidden:
+        run = _small_run()
+        rng = np.random.default_rng(12)
+        fronts = [GenerationFront(g.number, np.asarray(g.X), np.asarray(g.F))
+                  for g in run.history[4:7]]
+        two = [GenerationFront(5, rng.uniform(0.0, 1.0, (2, 3)), rng.uniform(0.0, 9.0, (2, 4)))]
+        return [
+            Case((format_text(fronts, PAPER_OBJECTIVES, ("k3", "k4", "c1", "c2")),),
+                 _stacked(fronts), "generations 5 to 7 of a small run"),
+            Case((format_text(two, ("f1", "f2", "f3", "f4"), ("x1", "x2", "x3")),),
+                 _stacked(two), "one generation numbered 5, 4 objectives and 3 variables"),
+        ]
     run = _small_run()
     paper = [GenerationFront(g.number, np.asarray(g.X), np.asarray(g.F)) for g in run.history[:4]]
     rng = np.random.default_rng(11)
@@ -319,6 +370,7 @@ register(
         name="optimizing.read_results",
         title="Reading the results file",
         cases=_results_cases,
+        hidden_cases=lambda: _results_cases(hidden=True),
         mistakes=(
             Mistake(lambda e, text: (e[0], e[2], e[1]),
                     "The objective line comes first, then the design line: F holds the "
@@ -350,6 +402,17 @@ register(
 def _best_within(F, limit):
     """Reference: the package's choice of the most comfortable design within the travel limit."""
     return best_within_limit(F, limit)
+
+
+def _hidden_limit_cases():
+    run = _small_run()
+    F = np.asarray(run.history[6].F)
+    limit = float(np.quantile(F[:, 1:3].max(axis=1), 0.3))
+    edge = np.array([[0.7, 0.012, 0.008], [0.8, 0.008, 0.008], [0.75, 0.009, 0.0121]])
+    return [
+        Case((F, limit), _best_within(F, limit), "an early front, a tight limit"),
+        Case((edge, 0.012), _best_within(edge, 0.012), "three designs, a 12 mm limit"),
+    ]
 
 
 def _limit_cases():
@@ -403,6 +466,7 @@ register(
         name="optimizing.best_within_limit",
         title="The most comfortable design within a travel limit",
         cases=_limit_cases,
+        hidden_cases=lambda: _hidden_limit_cases(),
         mistakes=(
             Mistake(_index_in_filtered,
                     "That is the position among the designs that meet the limit; return the row "
