@@ -3,6 +3,7 @@
 #   make test       run every test (unit, notebooks, exercises, strict build, headless browser)
 #   make lab        JupyterLab on the course, same environment
 #   make exercises  regenerate exercises/ from solutions/
+#   make test-grading  the checker's tests and the nbgrader round trip (generate, submit, autograde)
 #   make bench      run the benchmarks in bench/ (installs pymoo into .venv)
 
 PYTHON ?= python3
@@ -11,7 +12,7 @@ BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 ASSETS := book/vendor/.installed
 
-.PHONY: book book-nosolutions test lab exercises bench venv assets clean
+.PHONY: book book-nosolutions test test-grading lab exercises bench venv assets clean
 
 venv: $(STAMP)
 
@@ -43,6 +44,10 @@ book-nosolutions: $(STAMP) $(ASSETS)
 
 test: $(STAMP) $(ASSETS)
 	PATH="$(CURDIR)/$(BIN):$$PATH" $(BIN)/python -m pytest tests --nbval-lax book solutions
+
+# The checker and classroom grading alone: nbgrader generate -> submissions -> autograde -> scores.
+test-grading: $(STAMP)
+	PATH="$(CURDIR)/$(BIN):$$PATH" $(BIN)/python -m pytest tests/test_nbgrader.py tests/test_grading*.py tests/test_exercise*.py -q
 
 lab: $(STAMP)
 	PATH="$(CURDIR)/$(BIN):$$PATH" $(BIN)/jupyter lab --notebook-dir=.

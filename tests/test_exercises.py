@@ -157,3 +157,17 @@ def test_nbgrader_source_keeps_solutions_and_hidden_tests_under_an_exercise_titl
         assert "### BEGIN SOLUTION" in text and "### BEGIN HIDDEN TESTS" in text
         assert "# Solutions:" not in text
     assert "course_id" in (tmp_path / "nbgrader_config.py").read_text()
+
+
+def test_readme_states_the_number_of_autograded_tasks():
+    import re
+
+    counts = [
+        sum("check" in cell.metadata.get("tags", []) for cell in nbformat.read(path, 4).cells)
+        for path in sorted((ROOT / "solutions").glob("*.ipynb"))
+    ]
+    sentence = re.search(r"exercise notebook with (\d+)–(\d+) autograded tasks \((\d+) in all\)",
+                         (ROOT / "README.md").read_text(encoding="utf-8"))
+    assert sentence, "README: 'Each chapter has an exercise notebook with N–M autograded tasks'"
+    assert tuple(map(int, sentence.groups())) == (min(counts), max(counts), sum(counts))
+    assert min(counts) >= 4
