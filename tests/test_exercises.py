@@ -123,7 +123,8 @@ def test_check_mode_defaults_to_the_course_folders(monkeypatch, capsys):
 def test_hidden_tests_are_removed_from_exercises():
     from suspension.exercises import strip_hidden_tests
 
-    source = 'check("a", f)\n### BEGIN HIDDEN TESTS\ncheck("a", f, hidden=True)\n### END HIDDEN TESTS'
+    source = ('check("a", f)\n### BEGIN HIDDEN TESTS\n'
+              'check("a", f, hidden=True)\n### END HIDDEN TESTS')
     assert strip_hidden_tests(source) == 'check("a", f)'
     with pytest.raises(ValueError, match="HIDDEN TESTS"):
         strip_hidden_tests("### BEGIN HIDDEN TESTS\nx = 1")

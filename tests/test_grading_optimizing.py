@@ -9,8 +9,6 @@ import numpy as np
 import pytest
 from conftest import feedback
 
-import suspension
-
 
 def right_beating(F, f_car, rule="dominates"):
     F, f_car = np.asarray(F), np.asarray(f_car)

@@ -232,7 +232,9 @@ register(
         name="half_car.wheelbase_filter_frequencies",
         title="Wheelbase-filter frequencies of the bounce input",
         cases=_filter_cases,
-        hidden_cases=lambda: _filter_cases(((_HIDDEN_CARS[0], 17.0, 3), (_HIDDEN_CARS[1], 25.0, 2))),
+        hidden_cases=lambda: _filter_cases(
+            ((_HIDDEN_CARS[0], 17.0, 3), (_HIDDEN_CARS[1], 25.0, 2))
+        ),
         mistakes=(
             Mistake(
                 lambda f, *args: f * TWO_PI,

@@ -16,7 +16,6 @@ import functools
 import numpy as np
 
 from suspension.grading._core import Case, Mistake, Task, register
-from suspension.frequency import rms_response
 from suspension.half_car import HalfCar
 from suspension.multiobjective import dominates
 from suspension.objectives import PAPER_OBJECTIVES, objective_matrix
@@ -35,7 +34,6 @@ TWO_PI = 2.0 * np.pi
 
 # A short road keeps every check fast (a fifth of a second at most).
 _ROAD_C = RandomRoad(length=100.0, roughness="C", velocity=20.0, seed=1)
-_ROAD_B = RandomRoad(length=100.0, roughness="B", velocity=30.0, seed=2)
 _HEAVY = HalfCar(ms=1400.0, Iy=1600.0, m1=50.0, m2=55.0, a=1.3, b=1.2, k1=210_000.0,
                  k2=220_000.0, k3=30_000.0, k4=26_000.0, c1=2_200.0, c2=2_000.0)
 
