@@ -18,6 +18,12 @@ SCALE = ((0.0, 0.315, "not uncomfortable"), (0.315, 0.63, "a little uncomfortabl
          (1.25, 2.5, "very uncomfortable"), (2.0, math.inf, "extremely uncomfortable"))
 
 
+@pytest.fixture(autouse=True)
+def strict_checks(monkeypatch):
+    """Checks raise on failure, as under nbgrader."""
+    monkeypatch.setenv("SUSPENSION_STRICT_CHECKS", "1")
+
+
 def right_rms(x):
     return np.sqrt(np.mean(np.asarray(x) ** 2))
 

@@ -10,6 +10,12 @@ from suspension.grading import check
 NOSE_DOWN = np.diag([1.0, -1.0, 1.0, 1.0])
 
 
+@pytest.fixture(autouse=True)
+def strict_checks(monkeypatch):
+    """Checks raise on failure, as under nbgrader."""
+    monkeypatch.setenv("SUSPENSION_STRICT_CHECKS", "1")
+
+
 def right_stiffness(a, b, k1, k2, k3, k4):
     front = np.array([1.0, a, -1.0, 0.0])
     rear = np.array([1.0, -b, 0.0, -1.0])

@@ -12,6 +12,12 @@ from suspension import HalfCar, QuarterCar
 from suspension.grading import check
 
 
+@pytest.fixture(autouse=True)
+def strict_checks(monkeypatch):
+    """Checks raise on failure, as under nbgrader."""
+    monkeypatch.setenv("SUSPENSION_STRICT_CHECKS", "1")
+
+
 def right_derivative(car, x, q):
     zs, zu, vs, vu = x
     suspension_force = car.ks * (zs - zu) + car.cs * (vs - vu)  # pushes the body down

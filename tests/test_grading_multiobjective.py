@@ -11,6 +11,12 @@ from conftest import feedback
 from suspension.grading._core import _REGISTRY
 
 
+@pytest.fixture(autouse=True)
+def strict_checks(monkeypatch):
+    """Checks raise on failure, as under nbgrader."""
+    monkeypatch.setenv("SUSPENSION_STRICT_CHECKS", "1")
+
+
 def right_dominates(a, b):
     return all(x <= y for x, y in zip(a, b)) and any(x < y for x, y in zip(a, b))
 

@@ -10,6 +10,12 @@ import pytest
 from conftest import feedback
 
 
+@pytest.fixture(autouse=True)
+def strict_checks(monkeypatch):
+    """Checks raise on failure, as under nbgrader."""
+    monkeypatch.setenv("SUSPENSION_STRICT_CHECKS", "1")
+
+
 def right_beating(F, f_car, rule="dominates"):
     F, f_car = np.asarray(F), np.asarray(f_car)
     no_worse, better = np.all(F <= f_car, axis=1), np.any(F < f_car, axis=1)

@@ -9,6 +9,12 @@ N0 = 0.1
 TWO_PI = 2 * np.pi
 
 
+@pytest.fixture(autouse=True)
+def strict_checks(monkeypatch):
+    """Checks raise on failure, as under nbgrader."""
+    monkeypatch.setenv("SUSPENSION_STRICT_CHECKS", "1")
+
+
 def right_class_gd(letter):
     return 16e-6 * 4.0 ** "ABCDEFGH".index(letter.upper())
 

@@ -307,7 +307,12 @@ def test_strict_argument_overrides_the_environment(monkeypatch, capsys):
     assert NOT_DONE in capsys.readouterr().out
 
 
-def test_a_wrong_answer_raises_even_for_self_study(monkeypatch):
+def test_a_wrong_answer_is_printed_for_self_study_and_raised_when_graded(monkeypatch, capsys):
     monkeypatch.delenv("SUSPENSION_STRICT_CHECKS")
+    monkeypatch.delenv("NBGRADER_EXECUTION", raising=False)
+    check("quarter_car.natural_frequencies", lambda *args: np.zeros(2))  # no exception
+    printed = capsys.readouterr()
+    assert "is not right" in printed.err and "expected:" in printed.err and not printed.out
+    monkeypatch.setenv("NBGRADER_EXECUTION", "autograde")
     with pytest.raises(AssertionError, match="is not right"):
         check("quarter_car.natural_frequencies", lambda *args: np.zeros(2))

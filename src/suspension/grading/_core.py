@@ -17,10 +17,11 @@ What the checker guards against, besides wrong answers:
 - an answer is coerced to a plain type before it is compared (a ``str`` subclass whose ``==``
   is always true, or ``True`` for the index 1, is not accepted).
 
-For self-study an untouched exercise prints "Not done yet" and the notebook goes on; a check
-raises (so that nbgrader gives no points) when nbgrader runs it (it sets ``NBGRADER_EXECUTION``),
-when the environment variable ``SUSPENSION_STRICT_CHECKS`` is set to a value other than ``0``,
-or when called with ``strict=True``.
+For self-study a check prints its feedback ("Not done yet" for an untouched exercise) and the
+notebook goes on; a check raises ``AssertionError`` (so that nbgrader gives no point) only when
+nbgrader runs it (it sets ``NBGRADER_EXECUTION``), when the environment variable
+``SUSPENSION_STRICT_CHECKS`` is set to a value other than ``0``, or when called with
+``strict=True``.
 """
 
 from __future__ import annotations
@@ -498,23 +499,23 @@ def _run(function: Callable[..., Any], args: tuple, limit: float, seed: int) -> 
 
 
 class _Failure(Exception):
-    """A failed check: the message for the student."""
+    """A failed check: the message for the student (``not_done`` for an untouched stub)."""
 
-
-def _fail(message: str, strict: bool) -> None:
-    if strict:
-        raise AssertionError(message)
-    print(message)
+    def __init__(self, message: str, not_done: bool = False):
+        super().__init__(message)
+        self.not_done = not_done
 
 
 def check(name: str, function: Callable[..., Any], *, hidden: bool = False,
           strict: bool | None = None) -> None:
     """Run the student's ``function`` on every case of task ``name`` and give feedback.
 
-    Prints a short confirmation when every case passes. Otherwise raises ``AssertionError``
-    whose message says which case failed, what was expected, what came back and, for the usual
-    mistakes, a hint. An untouched stub (one that raises ``NotImplementedError``) gets the
-    "Not done yet" message: printed for self-study (the notebook goes on), raised when graded.
+    Prints a short confirmation when every case passes. Otherwise the feedback says which case
+    failed, what was expected, what came back and, for the usual mistakes, a hint; an untouched
+    stub (one that raises ``NotImplementedError``) gets the "Not done yet" message. For
+    self-study the feedback is printed ("Not done yet" on standard output, a wrong answer on
+    standard error, which Jupyter shows in red) and the notebook goes on; when graded or strict it
+    is raised as ``AssertionError``, so that nbgrader gives no point.
 
     Parameters
     ----------
@@ -525,20 +526,39 @@ def check(name: str, function: Callable[..., Any], *, hidden: bool = False,
     hidden : bool
         Run the task's hidden cases (nbgrader's hidden tests) instead of the visible ones.
     strict : bool, optional
-        Raise ``AssertionError`` on "Not done yet" too. The default is :func:`graded`: true
-        under nbgrader (``NBGRADER_EXECUTION``) or with ``SUSPENSION_STRICT_CHECKS=1``.
+        Raise ``AssertionError`` on any failure. The default is :func:`graded`: true under
+        nbgrader (``NBGRADER_EXECUTION``) or with ``SUSPENSION_STRICT_CHECKS=1``.
+
+    Raises
+    ------
+    ValueError
+        For an unknown task, or ``hidden=True`` on a task without hidden cases.
+    AssertionError
+        When the check fails and is strict.
     """
     if name not in _REGISTRY:
         raise ValueError(f"unknown exercise task {name!r}; known tasks: {task_names()}")
-    strict = graded() if strict is None else bool(strict)
     task = _REGISTRY[name]
+    if hidden and task.hidden_cases is None:
+        raise ValueError(f"task {name!r} has no hidden cases")
+    strict = graded() if strict is None else bool(strict)
+    try:
+        count = _run_cases(task, function, hidden)
+    except _Failure as failure:
+        if strict:
+            raise AssertionError(str(failure)) from None
+        print(failure, file=sys.stdout if failure.not_done else sys.stderr)
+        return
+    print(f"Well done: {task.title} passes all {count} {'hidden ' if hidden else ''}checks.")
+
+
+def _run_cases(task: Task, function: Callable[..., Any], hidden: bool) -> int:
+    """Run every case; raise :class:`_Failure` at the first one that fails. Returns the count."""
     if not callable(function):
-        raise AssertionError(
+        raise _Failure(
             f"{task.title}: the check needs your function itself, got {_format(function)}. "
             "Pass the function's name without calling it, e.g. check(..., my_function)."
         )
-    if hidden and task.hidden_cases is None:
-        raise ValueError(f"task {name!r} has no hidden cases")
     cases = list(task.hidden_cases() if hidden else task.cases())
     kind = "hidden case" if hidden else "case"
     for number, case in enumerate(cases, start=1):
@@ -546,22 +566,21 @@ def check(name: str, function: Callable[..., Any], *, hidden: bool = False,
         try:
             got = _run(function, fresh_arguments(case.args), task.time_limit, seed=number)
         except NotImplementedError:
-            _fail(
+            raise _Failure(
                 f"{NOT_DONE}: {task.title}. Replace `raise NotImplementedError()` in "
                 f"`{getattr(function, '__name__', 'your function')}` with your code, "
                 "run that cell, then run this check again.",
-                strict,
-            )
-            return
+                not_done=True,
+            ) from None
         except _TimedOut:
-            raise AssertionError(
+            raise _Failure(
                 f"{task.title}: your function did not return within {task.time_limit:g} s on "
                 f"{where}: an endless loop? Check that every while loop ends (does its "
                 "condition ever become false?)."
             ) from None
         except Exception as error:  # the student's code failed: say where, in plain words
             hint = _error_hint(error)
-            raise AssertionError(
+            raise _Failure(
                 f"{task.title}: your function raised {type(error).__name__}: {error}\n"
                 f"  on {where}, called with {_describe_args(function, case.args)}."
                 + (f"\n  hint: {hint}" if hint else "")
@@ -578,7 +597,7 @@ def check(name: str, function: Callable[..., Any], *, hidden: bool = False,
             hint = _diagnose(task, case, got)
             if hint and got is not None:
                 lines.append(f"  hint: {hint}")
-            raise AssertionError("\n".join(lines)) from None
+            raise _Failure("\n".join(lines)) from None
         if _equal(got_plain, case.expected, task.rtol, task.atol):
             continue
         unit = f" {task.unit}" if task.unit else ""
@@ -587,8 +606,8 @@ def check(name: str, function: Callable[..., Any], *, hidden: bool = False,
         hint = _diagnose(task, case, got_plain)
         if hint:
             lines.append(f"  hint: {hint}")
-        raise AssertionError("\n".join(lines))
-    print(f"Well done: {task.title} passes all {len(cases)} {'hidden ' if hidden else ''}checks.")
+        raise _Failure("\n".join(lines))
+    return len(cases)
 
 
 def _describe_args(function: Callable[..., Any], args: tuple) -> str:
