@@ -211,8 +211,8 @@ def test_printed_output_is_capped(capsys):
     check("multiobjective.dominates", chatty)
     out = capsys.readouterr().out
     assert "Well done" in out
-    assert len(out) < 20 * (_core.OUTPUT_LIMIT + 200)  # at most the cap per case
-    assert "not shown" in out
+    assert len(out) < _core.OUTPUT_LIMIT + 300  # the cap holds for the whole check
+    assert "not shown" in out and out.count("not shown") == 1
 
 
 def test_none_is_reported_as_a_missing_return():

@@ -44,7 +44,7 @@ import numpy as np
 NOT_DONE = "Not done yet"
 STRICT_ENVIRONMENT = "SUSPENSION_STRICT_CHECKS"
 TIME_LIMIT = 10.0  # s per call of the student's function
-OUTPUT_LIMIT = 2000  # characters of the student's printed output shown per call
+OUTPUT_LIMIT = 2000  # characters of the student's printed output shown per check
 _MANY_ENTRIES = 6  # arrays with more entries than this get an entry-by-entry report
 
 
@@ -449,8 +449,9 @@ def _stop_thread(thread: threading.Thread) -> None:
     )
 
 
-def _run(function: Callable[..., Any], args: tuple, limit: float, seed: int) -> Any:
-    """``function(*args)`` in a worker thread, within ``limit`` seconds, output capped.
+def _run(function: Callable[..., Any], args: tuple, limit: float, seed: int,
+         output: _CappedOutput) -> Any:
+    """``function(*args)`` in a worker thread, within ``limit`` seconds, printing to ``output``.
 
     The worker's frames hold only the function, its (fresh) arguments and the result box, so the
     expected values are out of reach of ``inspect.currentframe().f_back``.
@@ -463,7 +464,6 @@ def _run(function: Callable[..., Any], args: tuple, limit: float, seed: int) -> 
         except BaseException as error:  # noqa: BLE001 (reported to the main thread)
             box["error"] = error
 
-    output = _CappedOutput(OUTPUT_LIMIT)
     python_state, numpy_state = random.getstate(), np.random.get_state()
     random.seed(seed)
     np.random.seed(seed)
@@ -485,9 +485,6 @@ def _run(function: Callable[..., Any], args: tuple, limit: float, seed: int) -> 
         sys.stdout, sys.stderr = streams
         random.setstate(python_state)
         np.random.set_state(numpy_state)
-        printed = output.text()
-        if printed:
-            sys.stdout.write(printed if printed.endswith("\n") else printed + "\n")
     if "error" in box:
         raise box["error"]
     return box.get("value")
@@ -560,11 +557,22 @@ def _run_cases(task: Task, function: Callable[..., Any], hidden: bool) -> int:
             "Pass the function's name without calling it, e.g. check(..., my_function)."
         )
     cases = list(task.hidden_cases() if hidden else task.cases())
+    output = _CappedOutput(OUTPUT_LIMIT)
+    try:
+        return _run_each(task, function, cases, hidden, output)
+    finally:  # what the student's function printed, at most OUTPUT_LIMIT characters
+        printed = output.text()
+        if printed:
+            sys.stdout.write(printed if printed.endswith("\n") else printed + "\n")
+
+
+def _run_each(task: Task, function: Callable[..., Any], cases: list[Case], hidden: bool,
+              output: _CappedOutput) -> int:
     kind = "hidden case" if hidden else "case"
     for number, case in enumerate(cases, start=1):
         where = f"{kind} {number} of {len(cases)} ({case.label})"
         try:
-            got = _run(function, fresh_arguments(case.args), task.time_limit, seed=number)
+            got = _run(function, fresh_arguments(case.args), task.time_limit, number, output)
         except NotImplementedError:
             raise _Failure(
                 f"{NOT_DONE}: {task.title}. Replace `raise NotImplementedError()` in "
