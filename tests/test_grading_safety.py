@@ -266,6 +266,16 @@ def test_a_matrix_answer_shows_only_the_entries_that_differ():
     assert message.count("expected:") == 1  # not the whole expected matrix
 
 
+def test_a_matrix_of_the_wrong_shape_is_described_not_printed():
+    def stiffness(a, b, k1, k2, k3, k4):
+        return np.zeros((2, 2))
+
+    message = message_of("half_car.stiffness_matrix", stiffness)
+    assert "an array of shape (4, 4)" in message
+    assert "shape (4, 4), yours has shape (2, 2)" in message
+    assert "214000" not in message  # no entry of the expected matrix
+
+
 def test_an_in_place_sort_is_told_not_to_change_its_input():
     def sorts_in_place(F):
         F.sort(axis=0)

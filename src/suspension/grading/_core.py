@@ -286,6 +286,15 @@ def _format(value: Any, precision: int = 6) -> str:
         return text if len(text) <= 300 else text[:300] + " ..."
 
 
+def _summary(value: Any) -> str:
+    """Like :func:`_format`, but a large array is described by its shape, not its entries."""
+    if isinstance(value, tuple):
+        return "(" + ", ".join(_summary(item) for item in value) + ")"
+    if isinstance(value, np.ndarray) and (value.ndim >= 2 or value.size > _MANY_ENTRIES):
+        return f"an array of shape {value.shape}"
+    return _format(value)
+
+
 def _relative_difference(got: Any, expected: Any) -> float | None:
     try:
         got_array = np.asarray(got, dtype=float)
@@ -598,8 +607,8 @@ def _run_each(task: Task, function: Callable[..., Any], cases: list[Case], hidde
         except _WrongKind as wrong_kind:
             lines = [
                 f"{task.title}: {where} is not right.",
-                f"  expected: {_format(case.expected)}{' ' + task.unit if task.unit else ''}",
-                f"  got:      {_format(got)}",
+                f"  expected: {_summary(case.expected)}{' ' + task.unit if task.unit else ''}",
+                f"  got:      {_summary(got)}",
                 f"  note: {wrong_kind}",
             ]
             hint = _diagnose(task, case, got)
