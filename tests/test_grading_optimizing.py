@@ -9,6 +9,8 @@ import numpy as np
 import pytest
 from conftest import feedback
 
+import suspension
+
 
 @pytest.fixture(autouse=True)
 def strict_checks(monkeypatch):
@@ -237,3 +239,16 @@ def test_a_ragged_answer_gets_feedback_not_a_traceback():
 
     message = hint_of("optimizing.read_results", per_generation)
     assert "not one array" in message and "expected:" in message
+
+
+def test_the_solution_notebooks_folded_answer_counts():
+    """Chapter 7's exercise says: 1 of 40 designs beats the default car, 9 of 40 worn dampers."""
+    from suspension.problem import SuspensionProblem
+
+    problem = SuspensionProblem()
+    run = problem.optimize(pop_size=40, generations=20, seed=1)
+    counts = [
+        len(right_beating(run.F, problem.evaluate(car.design[None, :])[0]))
+        for car in (suspension.HalfCar(), suspension.HalfCar(c1=700.0, c2=600.0))
+    ]
+    assert (counts, len(run.F)) == ([1, 9], 40)
