@@ -44,7 +44,7 @@ book-nosolutions: $(STAMP) $(ASSETS)
 test: $(STAMP) $(ASSETS)
 	PATH="$(CURDIR)/$(BIN):$$PATH" $(BIN)/python -m pytest tests --nbval-lax book solutions
 
-lab: $(STAMP)
+lab: $(STAMP) $(ASSETS)
 	PATH="$(CURDIR)/$(BIN):$$PATH" $(BIN)/jupyter lab --notebook-dir=.
 
 exercises: $(STAMP)

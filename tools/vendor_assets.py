@@ -4,14 +4,28 @@ Only the files the pages load are copied: the widget manager bundle (embed-amd.j
 self-contained in html-manager 1.x) with its icon fonts, require.js, and MathJax 3's
 ``tex-chtml`` component with its fonts and the TeX extensions it may autoload.
 
+Two more, for the book's live panels (``suspension.widgets``):
+
+- anywidget's AMD build (``anywidget/index.js``), taken from the *installed Python wheel* rather
+  than from npm: the widget state the kernel saves names the model version of the Python package,
+  so the front end that renders it must be the one of the same wheel, pinned once in
+  requirements.lock (no second pin that could drift);
+- uPlot (pinned in package-lock.json), copied into the package itself
+  (``src/suspension/widgets/vendor``), because the panels' ES module carries it inline: the same
+  file then serves JupyterLab and the static book, and no page loads it from anywhere else.
+
 Usage: python tools/vendor_assets.py NODE_MODULES TARGET
 """
 
 from __future__ import annotations
 
+import importlib.util
 import shutil
 import sys
 from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+WIDGET_VENDOR = ROOT / "src" / "suspension" / "widgets" / "vendor"
 
 COPIES = [
     # (source relative to node_modules, target relative to TARGET)
@@ -23,7 +37,21 @@ COPIES = [
     ("mathjax/es5/ui", "mathjax/ui"),
     ("mathjax/es5/a11y", "mathjax/a11y"),
 ]
+WIDGET_COPIES = [
+    # (source relative to node_modules, target relative to WIDGET_VENDOR)
+    ("uplot/dist/uPlot.iife.min.js", "uPlot.iife.min.js"),
+    ("uplot/dist/uPlot.min.css", "uPlot.min.css"),
+    ("uplot/LICENSE", "uPlot.LICENSE"),
+]
 FONT_SUFFIXES = (".woff2", ".woff")
+
+
+def anywidget_amd() -> Path:
+    """The AMD build of anywidget inside the installed wheel (run with the book's Python)."""
+    spec = importlib.util.find_spec("anywidget")
+    if spec is None or spec.origin is None:
+        sys.exit("anywidget is not installed in this Python: run `make venv` first")
+    return Path(spec.origin).parent / "nbextension" / "index.js"
 
 
 def vendor(node_modules: Path, target: Path) -> None:
@@ -37,12 +65,17 @@ def vendor(node_modules: Path, target: Path) -> None:
             shutil.copytree(src, dst)
         else:
             shutil.copy2(src, dst)
+    (staging / "anywidget").mkdir()
+    shutil.copy2(anywidget_amd(), staging / "anywidget" / "index.js")
     fonts = node_modules / "@jupyter-widgets/html-manager/dist"
     for font in fonts.iterdir():
         if font.suffix in FONT_SUFFIXES:
             shutil.copy2(font, staging / "html-manager" / font.name)
     shutil.rmtree(target, ignore_errors=True)
     staging.rename(target)
+    WIDGET_VENDOR.mkdir(parents=True, exist_ok=True)
+    for source, destination in WIDGET_COPIES:
+        shutil.copy2(node_modules / source, WIDGET_VENDOR / destination)
 
 
 if __name__ == "__main__":
