@@ -30,18 +30,25 @@ $(ASSETS): package.json package-lock.json tools/vendor_assets.py $(STAMP)
 	$(BIN)/python tools/vendor_assets.py node_modules book/vendor
 	touch $@
 
-book: $(STAMP) $(ASSETS)
+# The panels' ES module is saved into each executed notebook's widget state: when it changes,
+# the execution cache (keyed on the notebooks' code only) must go.
+PANEL_STAMP := _build/.panels-stamp
+$(PANEL_STAMP): src/suspension/widgets/panel.js src/suspension/widgets/panel.css src/suspension/widgets/__init__.py src/suspension/widgets/panels.py
+	rm -rf _build/.jupyter_cache
+	mkdir -p _build && touch $@
+
+book: $(STAMP) $(ASSETS) $(PANEL_STAMP)
 	PATH="$(CURDIR)/$(BIN):$$PATH" $(BIN)/jupyter-book build . -W -n --keep-going
 	@echo "Book written to: $(CURDIR)/_build/html/index.html"
 
 # The book without the solutions part (for a lecturer publishing during term).
-book-nosolutions: $(STAMP) $(ASSETS)
+book-nosolutions: $(STAMP) $(ASSETS) $(PANEL_STAMP)
 	rm -rf _build/html
 	$(BIN)/python tools/toc_without_solutions.py _toc.yml _build/toc-nosolutions.yml _config.yml _build/config-nosolutions.yml
 	PATH="$(CURDIR)/$(BIN):$$PATH" $(BIN)/jupyter-book build . --toc _build/toc-nosolutions.yml --config _build/config-nosolutions.yml -W -n --keep-going
 	@echo "Book (no solutions) written to: $(CURDIR)/_build/html/index.html"
 
-test: $(STAMP) $(ASSETS)
+test: $(STAMP) $(ASSETS) $(PANEL_STAMP)
 	PATH="$(CURDIR)/$(BIN):$$PATH" $(BIN)/python -m pytest tests --nbval-lax book solutions
 
 lab: $(STAMP) $(ASSETS)

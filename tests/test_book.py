@@ -64,7 +64,7 @@ def test_chapter_renders_offline_in_headless_chromium(built_book, chapter):
     _, html = built_book
     page_path = html / "book" / f"{chapter}.html"
     notebook = (ROOT / "book" / f"{chapter}.ipynb").read_text(encoding="utf-8")
-    has_widgets = "widgets.interact" in notebook
+    has_widgets = "widgets.interact" in notebook or "panels." in notebook
     requests: list[str] = []
     failed: list[str] = []
     errors: list[str] = []
@@ -86,9 +86,11 @@ def test_chapter_renders_offline_in_headless_chromium(built_book, chapter):
         page.goto(page_path.as_uri(), wait_until="load")
         page.wait_for_selector("mjx-container", timeout=30_000)
         if has_widgets:
-            page.wait_for_selector(".widget-hslider, .widget-dropdown", timeout=30_000)
+            page.wait_for_selector(".widget-hslider, .widget-dropdown, .suspension-panel",
+                                   timeout=30_000)
         page.wait_for_timeout(500)  # let fonts requested by the widgets and MathJax arrive
-        controls = page.locator(".widget-hslider, .widget-dropdown, .widget-inline-hbox").count()
+        controls = page.locator(".widget-hslider, .widget-dropdown, .widget-inline-hbox, "
+                                ".suspension-panel input, .suspension-panel select").count()
         math = page.locator("mjx-container").count()
         math_errors = page.locator("mjx-merror").count()
         browser.close()

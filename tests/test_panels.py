@@ -226,3 +226,343 @@ def test_quarter_car_bump_is_the_steady_state_of_the_periodic_bump(module_page):
     for got, name in zip(result["h"], ("body_displacement", "travel")):
         expected = run_from_rest[name]
         assert np.max(np.abs(np.array(got) - expected)) < 2e-3 * np.abs(expected).max()
+
+
+# ---------------------------------------------------------------------------------------------
+# The panels of the built book, driven like a student would, offline from file://
+
+
+def snapshot(page, root):
+    """What the panel shows, apart from its controls: readouts, tables and the charts' data."""
+    return root.evaluate("""(root) => {
+        const views = root.querySelector('.suspension-views');
+        const data = root.suspension.charts.map(c => c.data.map(
+            a => Array.from(a).reduce((s, x, i) => s + x * (1 + i % 7), 0)));
+        return JSON.stringify([views.innerText, data]);
+    }""")
+
+
+def panel_design(root):
+    return root.evaluate("""(root) => Object.fromEntries(Array.from(
+        root.querySelectorAll('input[type=range], select')).map(
+            e => [e.name, e.tagName === 'SELECT' ? e.value : Number(e.value)]))""")
+
+
+def displayed_numbers(root):
+    """{data-key: (full value, shown text)} of every number the panel shows as text."""
+    return root.evaluate("""(root) => Object.fromEntries(Array.from(
+        root.querySelectorAll('.suspension-number')).map(
+            e => [e.dataset.key, [Number(e.dataset.value), e.textContent]]))""")
+
+
+def check_modes(root, car, digits):
+    shown = displayed_numbers(root)
+    expected = car.natural_frequencies()
+    for i, (value, digit) in enumerate(zip(expected, digits)):
+        got, text = shown[f"mode-{i}"]
+        assert math.isclose(got, value, rel_tol=RTOL), (i, got, value)
+        assert text == f"{value:.{digit}f}", (text, value)
+
+
+def view_results(root):
+    return root.evaluate("""(root) => root.suspension.result.views.map(v => Object.fromEntries(
+        Object.entries(v).map(([k, x]) => [k, Array.isArray(x) ? x.map(
+            y => (y && y.length !== undefined && typeof y !== 'string') ? Array.from(y) : y)
+            : x])))""")
+
+
+def check_half_car(root, design):
+    spec = root.evaluate("(root) => root.suspension.spec.views[1]")
+    variant = CAR.replace(**design)
+    check_modes(root, variant, [2, 2, 1, 1])
+    names = [o["name"] for o in spec["outputs"]]
+    assert len(spec["frequencies"]) == 1000
+    reference = suspension.batched_frequency_response(
+        CAR, spec["frequencies"], spec["velocity"],
+        designs=[[design[k] for k in ("k3", "k4", "c1", "c2")]], outputs=names)
+    for got, name in zip(view_results(root)[1]["magnitude"], names):
+        close(got, np.abs(reference[name][0]))
+
+
+def check_quarter_car(root, design):
+    car = suspension.QuarterCar().replace(**design)
+    check_modes(root, car, [2, 1])
+    spec = root.evaluate("(root) => root.suspension.spec.views")
+    results = view_results(root)
+    close(results[1]["magnitude"][0], car.transmissibility(spec[1]["frequencies"]))
+    # the bump response: the periodic bump's steady state, synthesized from the package's
+    # frequency response at the exported harmonics
+    road = root.evaluate("(root) => root.suspension.spec.roads.bump")
+    bump = suspension.BumpRoad(height=0.05, length=1.0)
+    x = np.arange(40_000) * 0.005
+    h = sum(a * np.cos(2 * np.pi * n * x) - b * np.sin(2 * np.pi * n * x)
+            for n, a, b in zip(road["wavenumbers"], road["re"], road["im"]))
+    assert np.max(np.abs(h - bump.profile(x)[1])) < 1e-3 * 0.05   # the series is the bump
+    t0, dt, count = spec[2]["time"]
+    t = t0 + dt * np.arange(count)
+    f = np.array(road["wavenumbers"]) * spec[2]["velocity"]
+    phasors = np.array(road["re"]) + 1j * np.array(road["im"])
+    for got, output in zip(results[2]["histories"], spec[2]["outputs"]):
+        H = car.frequency_response(f, output["name"])
+        expected = (H * phasors * np.exp(2j * np.pi * f * t[:, None])).real.sum(axis=1)
+        assert np.allclose(got, expected, rtol=0, atol=RTOL * np.abs(expected).max())
+
+
+def check_process(root, design):
+    spec = root.evaluate("(root) => root.suspension.spec")
+    road = spec["roads"][design["roughness"]]
+    exported = suspension.RandomRoad(length=100.0, roughness=design["roughness"], seed=2017)
+    wavenumbers, phasors = exported.complex_amplitudes()
+    close(road["wavenumbers"], wavenumbers)
+    close(road["re"], phasors.real)
+    close(road["im"], phasors.imag)
+    _, steady, histories, t = process_reference(spec, design)
+    shown = displayed_numbers(root)
+    outputs = spec["views"][1]["outputs"]
+    for o in outputs:
+        got, text = shown[f"steady-{o['name']}"]
+        assert math.isclose(got, steady[o["name"]], rel_tol=RTOL), (o["name"], got)
+        assert text == f"{steady[o['name']] * o['scale']:.{o['digits']}f}"
+    for o in outputs[:3]:
+        got, _ = shown[f"window-{o['name']}"]
+        after = t >= spec["views"][0]["window"]
+        assert math.isclose(got, np.sqrt(np.mean(histories[o["name"]][after] ** 2)),
+                            rel_tol=RTOL)
+    verdict = root.locator(".suspension-comfort").inner_text()
+    assert verdict == " / ".join(comfort.comfort_class(steady["body_acceleration_wk"]))
+
+
+def check_road(root, design):
+    road = suspension.RandomRoad(length=250.0, step=0.05, roughness=design["roughness"],
+                                 min_wavelength=0.5, max_wavelength=50.0,
+                                 velocity=design["velocity"], seed=int(design["seed"]))
+    shown = displayed_numbers(root)
+    assert shown["harmonics"][0] == len(road) and shown["harmonics"][1] == str(len(road))
+    assert math.isclose(shown["rms"][0], road.rms_height, rel_tol=RTOL)
+    assert shown["rms"][1] == f"{1000 * road.rms_height:.1f}"
+    low, high = road.frequency_band
+    assert math.isclose(shown["band-low"][0], low, rel_tol=RTOL)
+    assert math.isclose(shown["band-high"][0], high, rel_tol=RTOL)
+    spec = root.evaluate("(root) => root.suspension.spec.views[0]")
+    x0, dx, count = spec["distance"]
+    x = x0 + dx * np.arange(count)
+    height = np.array(view_results(root)[0]["height"])
+    expected = road.height(x)
+    assert np.allclose(height, expected, rtol=0, atol=RTOL * np.abs(expected).max())
+
+
+def operator_samples(eta_c, eta_m):
+    """Chapter 6's samples, drawn again here with the package's operators (seed 0)."""
+    from suspension import multiobjective as mo
+    from suspension.problem import default_bounds
+
+    bounds = default_bounds(CAR)
+    lower, upper = bounds[:, 0], bounds[:, 1]
+    n = 20_000
+    rng = np.random.default_rng(0)
+    a, b = np.full((n, 1), 15_000.0), np.full((n, 1), 25_000.0)
+    c1, c2 = mo.cross_sbx(a, b, [lower[0]], [upper[0]], rng, eta=eta_c, probability=1.0,
+                          variable_probability=1.0, exchange_probability=0.0)
+    children = np.concatenate([c1[:, 0], c2[:, 0]])
+    rng = np.random.default_rng(0)
+    mutated = mo.mutate_polynomial(np.full((n, 1), 1_000.0), [lower[2]], [upper[2]], rng,
+                                   eta=eta_m, variable_probability=1.0)[:, 0]
+    return children, mutated
+
+
+def check_operators(root, design):
+    children, mutated = operator_samples(design["eta_c"], design["eta_m"])
+    nearer = np.min(np.abs(children[:, None] - np.array([15_000.0, 25_000.0])[None]), axis=1)
+    shown = displayed_numbers(root)
+    assert math.isclose(shown["sbx-0"][0], nearer.mean() / 1000, rel_tol=RTOL)
+    assert math.isclose(shown["pm-0"][0], np.abs(mutated - 1_000.0).mean(), rel_tol=RTOL)
+    results = view_results(root)
+    spec = root.evaluate("(root) => root.suspension.spec.views")
+    density, _ = np.histogram(children / 1000, bins=np.array(spec[0]["x"]), density=True)
+    close(results[0]["y"][:-1], density)
+    density, _ = np.histogram(mutated, bins=np.array(spec[1]["x"]), density=True)
+    close(results[1]["y"][:-1], density)
+
+
+def check_front(root, design):
+    spec = root.evaluate("(root) => ({tables: root.suspension.spec.tables, "
+                         "F: root.suspension.spec.front.F, outputs: root.suspension.spec.views[2]"
+                         ".outputs})")
+    index = int(design["solution"])
+    x = [spec["tables"]["solution"][name][index] for name in ("k3", "k4", "c1", "c2")]
+    road = suspension.RandomRoad(roughness="C", velocity=20.0, seed=0)
+    variant = CAR.replace(**dict(zip(("k3", "k4", "c1", "c2"), x)))
+    names = [o["name"] for o in spec["outputs"]]
+    steady = suspension.rms_response(variant, road, outputs=names, weighting=WK_WEIGHTING)
+    shown = displayed_numbers(root)
+    for name in names:
+        assert math.isclose(shown[f"steady-{name}"][0], steady[name], rel_tol=RTOL), name
+    close([shown[f"steady-{name}"][0] for name in names[:3]], spec["F"][index])
+    for name, value in zip(("k3", "k4", "c1", "c2"), x):
+        assert math.isclose(shown[f"design-{name}"][0], value, rel_tol=RTOL)
+    verdict = root.locator(".suspension-comfort").inner_text()
+    assert verdict == " / ".join(comfort.comfort_class(steady["body_acceleration_wk"]))
+
+
+PANEL_CHECKS = {
+    "01_quarter_car": [check_quarter_car],
+    "02_half_car": [check_half_car],
+    "03_random_road": [check_road],
+    "05_ride_comfort": [check_process],
+    "06_nsga2": [check_operators],
+    "07_optimizing": [check_front],
+}
+
+
+def move(page, root, element, step):
+    """Move a control to a new position, by keyboard for a slider; False if it cannot move."""
+    if element.evaluate("e => e.tagName") == "SELECT":
+        options = element.evaluate("e => Array.from(e.options).map(o => o.value)")
+        current = element.input_value()
+        others = [o for o in options if o != current]
+        element.select_option(others[step % len(others)])
+        return
+    element.focus()
+    key = ("End", "Home", "ArrowRight")[step]
+    presses = 3 if key == "ArrowRight" else 1
+    for _ in range(presses):
+        element.press(key)
+
+
+@pytest.fixture(scope="module")
+def book_html(request):
+    """The built book: SUSPENSION_BUILT_HTML (an existing build, for quick reruns) or the
+    session's strict build."""
+    existing = os.environ.get("SUSPENSION_BUILT_HTML")
+    if existing:
+        return Path(existing)
+    _, html = request.getfixturevalue("built_book")
+    return html
+
+
+# The theme's sphinx-thebe script is included twice by every page of the book (also without any
+# panel): a page error of the theme, not of the panels.
+BENIGN_PAGE_ERRORS = ("Identifier 'THEBE_JS_URL' has already been declared",)
+
+
+@pytest.mark.parametrize("chapter", sorted(PANEL_CHECKS))
+def test_every_control_of_every_panel_updates_the_panel(book_html, browser, chapter):
+    html = book_html
+    context = browser.new_context(offline=True)
+    page = context.new_page()
+    requests, failed, errors = [], [], []
+    page.on("request", lambda request: requests.append(request.url))
+    page.on("requestfailed", lambda request: failed.append(request.url))
+    page.on("console", lambda m: errors.append(m.text) if m.type == "error" else None)
+    page.on("pageerror", lambda e: errors.append(str(e)))
+    page.goto((html / "book" / f"{chapter}.html").as_uri(), wait_until="load")
+    page.wait_for_selector(".suspension-panel", timeout=30_000)
+    roots = page.locator(".suspension-panel")
+    assert roots.count() == len(PANEL_CHECKS[chapter])
+    for index, check in enumerate(PANEL_CHECKS[chapter]):
+        root = roots.nth(index)
+        root.scroll_into_view_if_needed()
+        check(root, panel_design(root))  # the first picture is the default's
+        controls = root.locator("input[type=range], select")
+        assert controls.count() >= 1
+        for c in range(controls.count()):
+            element = controls.nth(c)
+            name = element.get_attribute("name")
+            for step in range(3):
+                before, design_before = snapshot(page, root), panel_design(root)
+                move(page, root, element, step)
+                design = panel_design(root)
+                assert design[name] != design_before[name], f"{chapter}: {name} did not move"
+                assert snapshot(page, root) != before, (
+                    f"{chapter}: moving {name} to {design[name]} left the panel unchanged")
+                check(root, design)
+        if chapter == "07_optimizing":
+            click_on_the_front(page, root, check)
+    context.close()
+    external = [url for url in requests if not url.startswith(("file:", "data:", "blob:"))]
+    assert not external, f"requests left for other hosts: {external}"
+    assert not failed, f"{chapter}: files missing from the book: {failed}"
+    errors = [text for text in errors
+              if not text.startswith(("Got invalid theme mode",) + BENIGN_PAGE_ERRORS)]
+    assert not errors, f"{chapter}: console errors {errors}"
+
+
+def click_on_the_front(page, root, check):
+    """Clicking a design on the front chooses it, and the panel shows that design."""
+    slider = root.locator("input[name=solution]")
+    point = """(root, i) => {
+        const chart = root.suspension.charts[0];
+        const box = chart.over.getBoundingClientRect();
+        const x = chart.data[0][i], y = chart.data[1][i];
+        return [box.left + chart.valToPos(x, 'x'), box.top + chart.valToPos(y, 'y'), x, y];
+    }"""
+    for candidates in ((3, 4), (11, 12), (0, 1)):
+        target = next(i for i in candidates if i != int(slider.input_value()))
+        px, py, x, y = root.evaluate(point, target)
+        before = snapshot(page, root)
+        page.mouse.click(px, py)
+        chosen = int(slider.input_value())
+        _, _, cx, cy = root.evaluate(point, chosen)
+        assert (cx, cy) == (x, y), (target, chosen)  # the clicked design (or one on top of it)
+        assert snapshot(page, root) != before, f"clicking design {target} changed nothing"
+        check(root, panel_design(root))
+
+
+# ---------------------------------------------------------------------------------------------
+# The Python side: traits, validation and the exported data
+
+
+def test_design_is_a_trait_readable_and_settable_from_python():
+    controls = [control("k3", "k3", 8_000.0, 60_000.0, 1_000.0, CAR.k3)]
+    panel = panels.half_car_panel(CAR, FREQUENCIES, 20.0, controls)
+    assert panel.design == {"k3": 18_000.0}
+    assert panel.car == CAR
+    panel.design = {"k3": 25_000.0}
+    assert panel.car == CAR.replace(k3=25_000.0)
+    with pytest.raises(ValueError, match=r"design\['k3'\] = 70000.0: allowed is a number in "
+                                         r"\[8000, 60000\]"):
+        panel.design = {"k3": 70_000.0}
+    with pytest.raises(ValueError, match="'k5' is not a control"):
+        panel.design = {"k3": 25_000.0, "k5": 1.0}
+    assert panel.design == {"k3": 25_000.0}
+
+
+def test_tied_parameters_move_together():
+    from suspension.widgets import vehicle_data
+
+    description = vehicle_data(CAR, ["ms", "k3"], ties={"ms": {"Iy": 0.81}})
+    assert description["parameters"] == ["ms", "k3"] and len(description["dM"]) == 2
+    change = 300.0
+    M = np.array(description["M"]) + change * np.array(description["dM"][0])
+    close(np.diag(M), np.diag(CAR.replace(ms=1300.0, Iy=0.81 * 1300.0).matrices()[0]))
+    with pytest.raises(ValueError, match="Iy = 810.0 of the base car is not 0.5 \\* ms"):
+        vehicle_data(CAR, ["ms"], ties={"ms": {"Iy": 0.5}})
+
+
+def test_bad_controls_name_the_problem():
+    with pytest.raises(ValueError, match="control 'k3': need low < high"):
+        control("k3", "k3", 8_000.0, 60_000.0, 1_000.0, 70_000.0)
+    from suspension.widgets import choice
+
+    with pytest.raises(ValueError, match="choice 'roughness': value 'Z' is not one of"):
+        choice("roughness", "class", "ABC", "Z")
+
+
+def test_periodic_bump_series_reproduces_the_bump():
+    from suspension.widgets import periodic_road_data
+
+    bump = suspension.BumpRoad(height=0.05, length=1.0)
+    data = periodic_road_data(bump, 200.0, 40_000, max_wavenumber=10.0)
+    x = np.linspace(0.0, 3.0, 301)
+    n, a = np.array(data["wavenumbers"]), np.array(data["re"]) + 1j * np.array(data["im"])
+    series = (a[None] * np.exp(2j * np.pi * n[None] * x[:, None])).real.sum(axis=1)
+    # the series stops at 10 cycles/m (50 Hz at 5 m/s): 0.06 % of the height is left out
+    assert np.max(np.abs(series - bump.profile(x)[1])) < 1e-3 * 0.05
+
+
+def test_the_esm_carries_uplot_and_loads_nothing():
+    source = Panel._esm.default_value
+    assert "uPlot" in source and "export default" in source
+    assert "import " not in source.split("export default")[0].split("\n// The browser side")[-1]
+    for forbidden in ("http://", "https://", "fetch("):
+        assert forbidden not in source.split("// The browser side")[1], forbidden

@@ -71,6 +71,11 @@ def control(name, label, low, high, step, value, unit="", digits=0) -> dict:
             f"control {name!r}: need low < high, step > 0 and low <= value <= high, got "
             f"low={low}, high={high}, step={step}, value={value}"
         )
+    positions = (value - low) / step
+    if abs(positions - round(positions)) > 1e-9 * max(1.0, positions):
+        # a browser's slider snaps its value to low + k step: it would show another design
+        raise ValueError(f"control {name!r}: value {value} is not low + k step "
+                         f"(low={low}, step={step})")
     return {"name": name, "label": label, "min": low, "max": high, "step": step,
             "value": value, "unit": unit, "digits": int(digits)}
 
@@ -225,7 +230,9 @@ class Panel(anywidget.AnyWidget):
 
     @property
     def car(self):
-        """The base car with the panel's design parameters applied."""
+        """The base car with the panel's design parameters applied (None without a car)."""
+        if self._car is None:
+            return None
         parameters = self.spec["vehicle"]["parameters"]
         values = {name: float(self.design[name]) for name in parameters if name in self.design}
         for control_name, table in self.spec.get("tables", {}).items():

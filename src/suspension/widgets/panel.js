@@ -400,16 +400,52 @@ const COMPUTE = {
       : null;
     return { steady, comfort: comfort && comfort.map((band) => band[2]) };
   },
-  front() {
-    return {};
+  front(spec, view, design) {
+    return { selected: design[view.control] };
+  },
+  profile(spec, view, design) {
+    const road = spec.roads[resolve(view.road, design)];
+    const factor = view.scale[design[view.scale_control]];
+    const velocity = resolve(view.velocity, design);
+    const re = road.re.map((a) => a * factor);
+    const im = road.im.map((a) => a * factor);
+    const omega = road.wavenumbers.map((n) => TWO_PI * n);
+    const unit = { re: [new Float64Array(omega.length).fill(1)], im: [new Float64Array(omega.length)] };
+    const [x0, dx, count] = view.distance;
+    const ones = new Float64Array(omega.length).fill(1);
+    const zeros = new Float64Array(omega.length);
+    return {
+      height: synthesize(unit, re, im, omega, x0, dx, count)[0],
+      rms: parsevalRms(ones, zeros, re, im),
+      harmonics: omega.length,
+      band: [Math.min(...road.wavenumbers) * velocity, Math.max(...road.wavenumbers) * velocity],
+      velocity,
+    };
+  },
+  lookup(spec, view, design) {
+    let index = 0;
+    if (view.control !== null) {
+      const value = design[view.control];
+      const distances = view.positions.map((p) => Math.abs(p - value));
+      index = distances.indexOf(Math.min(...distances));
+      const span = view.positions[view.positions.length - 1] - view.positions[0] || 1;
+      if (distances[index] > 1e-9 * span) {
+        throw new Error(`${view.control} = ${value} was not precomputed`);
+      }
+    }
+    return { index, y: view.series[index], readout: view.readouts[index] };
+  },
+  design(spec, view, design, matrices, values) {
+    return { values: view.parameters.map((p) => values[spec.vehicle.parameters.indexOf(p.name)]) };
   },
 };
 
 /** Everything the panel shows for a design: {values, matrices, views: [result per view]}. */
 export function computePanel(spec, design) {
-  const values = parameterValues(spec, design);
-  const matrices = formMatrices(spec.vehicle, values);
-  const views = spec.views.map((view) => COMPUTE[view.type](spec, view, design, matrices));
+  const values = spec.vehicle ? parameterValues(spec, design) : [];
+  const matrices = spec.vehicle ? formMatrices(spec.vehicle, values) : null;
+  const views = spec.views.map((view) =>
+    COMPUTE[view.type](spec, view, design, matrices, values));
   return { values, views };
 }
 
@@ -441,11 +477,12 @@ function axis(label, log) {
     stroke: "#000",
     grid: { stroke: "rgba(0,0,0,0.12)", width: 1 },
     ticks: { stroke: "#000", width: 1, size: 4 },
-    ...(log ? { space: 30 } : {}),
+    space: log ? 30 : 20,
+    size: 56,
   };
 }
 
-function makeChart(parent, { title, xlabel, ylabel, logx, logy, series, width, height }) {
+function makeChart(parent, { title, xlabel, ylabel, logx, logy, series, width, height, registry }) {
   const options = {
     title,
     width,
@@ -460,7 +497,9 @@ function makeChart(parent, { title, xlabel, ylabel, logx, logy, series, width, h
     series: [{ label: xlabel }, ...series],
   };
   const placeholder = [new Float64Array([1, 2]), ...series.map(() => new Float64Array([1, 1]))];
-  return new uPlot(options, placeholder, parent);
+  const chart = new uPlot(options, placeholder, parent);
+  registry.push(chart);
+  return chart;
 }
 
 function chartWidth(el) {
@@ -482,7 +521,7 @@ const DRAW = {
       });
     };
   },
-  response(el, spec, view, { width }) {
+  response(el, spec, view, { width, registry }) {
     const charts = view.outputs.map((o) =>
       makeChart(el, {
         title: o.title,
@@ -491,6 +530,7 @@ const DRAW = {
         logx: view.logx,
         logy: view.logy,
         width,
+        registry,
         height: view.height || 200,
         series: [
           ...(view.reference ? [{ label: "default", stroke: REFERENCE, width: 3 }] : []),
@@ -508,7 +548,7 @@ const DRAW = {
       });
     };
   },
-  history(el, spec, view, { width }) {
+  history(el, spec, view, { width, registry }) {
     const [t0, dt, count] = view.time;
     const t = Float64Array.from({ length: count }, (_, k) => t0 + k * dt);
     const charts = view.outputs.map((o, r) => o.hidden ? null :
@@ -517,6 +557,7 @@ const DRAW = {
         xlabel: "time (s)",
         ylabel: o.label,
         width,
+        registry,
         height: view.height || 160,
         series: [{ label: o.title, stroke: COLOURS[r % COLOURS.length], width: 1 }],
       }),
@@ -572,6 +613,155 @@ const DRAW = {
       }
     };
   },
+};
+
+const STAR = (ctx, x, y, r) => {
+  ctx.beginPath();
+  for (let k = 0; k < 10; k++) {
+    const radius = k % 2 ? r * 0.45 : r;
+    const angle = -Math.PI / 2 + (k * Math.PI) / 5;
+    ctx.lineTo(x + radius * Math.cos(angle), y + radius * Math.sin(angle));
+  }
+  ctx.closePath();
+  ctx.fill();
+};
+
+DRAW.front = (el, spec, view, { width, registry, select }) => {
+  const [x0, y0] = view.default;
+  const padded = (low, high) => {
+    const span = high - low || Math.abs(high) || 1;
+    return [low - 0.05 * span, high + 0.05 * span];
+  };
+  let selected = 0;
+  const x = Float64Array.from(view.x);
+  const y = Float64Array.from(view.y);
+  const chart = new uPlot({
+    title: view.title,
+    width,
+    height: view.height || 280,
+    scales: {
+      x: { time: false, range: (u, low, high) => padded(Math.min(low, x0), Math.max(high, x0)) },
+      y: { range: (u, low, high) => padded(Math.min(low, y0), Math.max(high, y0)) },
+    },
+    axes: [axis(view.xlabel), axis(view.ylabel)],
+    legend: { show: false },
+    cursor: { drag: { x: false, y: false }, points: { show: false } },
+    series: [{}, { stroke: COLOURS[0], fill: COLOURS[0], paths: () => null,
+                   points: { show: true, size: 5, fill: COLOURS[0] } }],
+    hooks: {
+      draw: [(u) => {
+        const ctx = u.ctx;
+        const px = (value) => u.valToPos(value, "x", true);
+        const py = (value) => u.valToPos(value, "y", true);
+        ctx.save();
+        ctx.fillStyle = "#000";
+        STAR(ctx, px(x0), py(y0), 9 * devicePixelRatio);
+        ctx.strokeStyle = COLOURS[3];
+        ctx.lineWidth = 2.5 * devicePixelRatio;
+        ctx.beginPath();
+        ctx.arc(px(x[selected]), py(y[selected]), 7 * devicePixelRatio, 0, 2 * Math.PI);
+        ctx.stroke();
+        ctx.restore();
+      }],
+    },
+  }, [x, y], el);
+  registry.push(chart);
+  chart.over.addEventListener("click", () => {
+    const { left, top } = chart.cursor;
+    let best = 0;
+    let distance = Infinity;
+    for (let i = 0; i < x.length; i++) {
+      const d = Math.hypot(chart.valToPos(x[i], "x") - left, chart.valToPos(y[i], "y") - top);
+      if (d < distance) {
+        distance = d;
+        best = i;
+      }
+    }
+    select(view.control, best);
+  });
+  const legend = document.createElement("p");
+  legend.className = "suspension-note";
+  legend.textContent = view.legend;
+  el.appendChild(legend);
+  return (result) => {
+    selected = result.selected;
+    chart.batch(() => chart.redraw(false));
+  };
+};
+
+DRAW.profile = (el, spec, view, { width, registry }) => {
+  const [x0, dx, count] = view.distance;
+  const x = Float64Array.from({ length: count }, (_, k) => x0 + k * dx);
+  let velocity = 1;
+  const options = {
+    width,
+    height: view.height || 240,
+    scales: { x: { time: false } },
+    axes: [
+      axis("distance x (m)"),
+      axis("height (mm)"),
+      { ...axis("time at the front tyre (s)"), side: 0, scale: "x", grid: { show: false },
+        values: (u, splits) => splits.map((s) => (s / velocity).toFixed(1)) },
+    ],
+    legend: { show: false },
+    cursor: { drag: { x: false, y: false }, points: { show: false } },
+    series: [{}, { stroke: COLOURS[0], width: 0.8 }],
+  };
+  const chart = new uPlot(options, [x, new Float64Array(count)], el);
+  registry.push(chart);
+  const p = document.createElement("p");
+  p.className = "suspension-readout";
+  p.setAttribute("aria-live", "polite");
+  el.insertBefore(p, chart.root);
+  return (result, reference, all, design) => {
+    velocity = result.velocity;
+    chart.batch(() => {
+      chart.setData([x, result.height.map((h) => 1000 * h)]);
+      chart.redraw(false, true);
+    });
+    p.replaceChildren(`class ${design[view.scale_control]}: `, number(result.harmonics, 0, "harmonics"),
+      " harmonics, RMS ", number(result.rms, 1, "rms", 1000), " mm; ",
+      number(result.band[0], 2, "band-low"), "-", number(result.band[1], 1, "band-high"),
+      ` Hz at ${format(result.velocity, 0)} m/s`);
+  };
+};
+
+DRAW.lookup = (el, spec, view, { width, registry }) => {
+  const chart = makeChart(el, {
+    title: view.title, xlabel: view.xlabel, ylabel: view.ylabel, width, registry,
+    height: view.height || 200,
+    series: [{ label: view.title, stroke: view.colour || COLOURS[0], width: 1.5,
+               paths: uPlot.paths.stepped({ align: 1 }) }],
+  });
+  const p = document.createElement("p");
+  p.className = "suspension-readout";
+  p.setAttribute("aria-live", "polite");
+  el.appendChild(p);
+  const x = Float64Array.from(view.x);
+  return (result) => {
+    chart.batch(() => chart.setData([x, Float64Array.from(result.y)]));
+    p.replaceChildren(`${view.title}: `);
+    result.readout.forEach(([label, value, digits, unit], i) => {
+      if (i) p.append(", ");
+      p.append(`${label} `, number(value, digits, `${view.key}-${i}`), unit ? ` ${unit}` : "");
+    });
+  };
+};
+
+DRAW.design = (el, spec, view) => {
+  const p = document.createElement("p");
+  p.className = "suspension-readout";
+  p.setAttribute("aria-live", "polite");
+  el.appendChild(p);
+  return (result) => {
+    p.replaceChildren(`${view.label}: `);
+    view.parameters.forEach((parameter, i) => {
+      if (i) p.append(", ");
+      p.append(`${parameter.label} = `,
+        number(result.values[i], parameter.digits || 0, `design-${parameter.name}`),
+        ` ${parameter.unit}`);
+    });
+  };
 };
 
 function controlElement(control, design, onChange) {
@@ -652,13 +842,13 @@ function render({ model, el }) {
   controlBox.className = "suspension-controls";
   root.appendChild(controlBox);
   const controls = {};
-  const state = { timings: [], result: null, updates: 0 };
+  const state = { spec, timings: [], result: null, updates: 0, charts: [] };
   root.suspension = state; // for the tests and the benchmark
   const update = () => {
     const start = performance.now();
     const result = computePanel(spec, design);
     result.views.forEach((viewResult, i) =>
-      updaters[i](viewResult, reference && reference.views[i], result.views));
+      updaters[i](viewResult, reference && reference.views[i], result.views, design));
     const readout = {};
     spec.views.forEach((view, i) => {
       const r = result.views[i];
@@ -689,7 +879,12 @@ function render({ model, el }) {
   const views = document.createElement("div");
   views.className = "suspension-views";
   root.appendChild(views);
-  const updaters = spec.views.map((view) => DRAW[view.type](views, spec, view, { width }));
+  const select = (name, value) => {
+    controls[name].set(value);
+    onChange(name, value);
+  };
+  const context = { width, registry: state.charts, select };
+  const updaters = spec.views.map((view) => DRAW[view.type](views, spec, view, context));
   const reference = spec.reference ? computePanel(spec, spec.reference) : null;
   update();
   const fromPython = () => {

@@ -20,7 +20,8 @@ from suspension.widgets import (
     weighting_data,
 )
 
-__all__ = ["half_car_panel", "quarter_car_panel", "process_panel"]
+__all__ = ["half_car_panel", "quarter_car_panel", "process_panel", "front_panel", "lookup_panel",
+           "lookup_view", "road_panel"]
 
 HALF_CAR_RESPONSES = (
     ("body_acceleration", "body acceleration", "|z̈s / q1| (m/s² per m)"),
@@ -174,3 +175,171 @@ def process_panel(car, controls, road_length=100.0, seed=2017, duration=3.0, dt=
     }
     return Panel(car, spec)
 
+
+
+def front_panel(car, road, X, F, default_F, duration=3.0, dt=0.0025, note=None) -> Panel:
+    """Chapter 7: explore a precomputed Pareto front; pick a design by slider or click.
+
+    The front (designs ``X`` and objectives ``F``, as ``SuspensionProblem.optimize`` returns
+    them) is computed by NSGA-II in Python at build time; the browser draws it, and for the
+    chosen design its steady-state time histories on ``road`` and its RMS table by Parseval
+    (which reproduces the row of ``F``) with the ISO 2631-1 comfort class.
+
+    Parameters
+    ----------
+    car : HalfCar
+        The car the front was computed for (its ``k3, k4, c1, c2`` are replaced by the designs).
+    road : RandomRoad
+        The road of the run (its class and speed).
+    X, F : array_like, shapes (N, 4) and (N, 3)
+        Designs ``(k3, k4, c1, c2)`` and objectives (RMS body acceleration in m/s^2, RMS front
+        and rear travel in m).
+    default_F : array_like, shape (3,)
+        The default car's objectives (the black star).
+    note : str, optional
+        What the static view leaves out, shown once.
+    """
+    X, F = np.asarray(X, float), np.asarray(F, float)
+    order = np.argsort(F[:, 1], kind="stable")  # by front travel: the plot's x axis
+    X, F = X[order], F[order]
+    names = ("k3", "k4", "c1", "c2")
+    outputs = [{"name": name, "label": label, "scale": scale, "digits": digits,
+                "title": name.replace("_", " ")}
+               for name, label, scale, digits in PROCESS_OUTPUTS]
+    weighted = {"name": "body_acceleration_wk", "base": "body_acceleration", "weighting": "wk",
+                "label": "a_w (m/s²)", "scale": 1.0, "digits": 3}
+    history_outputs = [dict(o, label="m/s²" if o["scale"] == 1.0 else "mm") for o in outputs]
+    velocity = float(road.velocity)
+    controls = [control("solution", f"design on the front (1-{len(X)}: least to most front "
+                        "travel)", 0, len(X) - 1, 1, int(np.argmin(F[:, 0])))]
+    spec = {
+        "title": f"Evaluate: the front on a class {road.roughness} road at {velocity:g} m/s",
+        "note": note,
+        "controls": controls,
+        "vehicle": vehicle_data(car, names),
+        "tables": {"solution": {name: X[:, j].tolist() for j, name in enumerate(names)}},
+        "roads": {"run": road_data(road)},
+        "weightings": {"wk": weighting_data()},
+        "comfort_scale": comfort_scale_data(),
+        "front": {"F": F.tolist()},
+        "views": [
+            {"type": "front", "control": "solution", "x": (1e3 * F[:, 1]).tolist(),
+             "y": F[:, 0].tolist(), "default": [1e3 * default_F[1], default_F[0]],
+             "title": "the front (click a design)", "xlabel": "RMS front travel (mm)",
+             "ylabel": "RMS body acceleration (m/s²)",
+             "legend": "Blue: the designs of the front; red ring: the chosen one; black star: "
+                       "the default car."},
+            {"type": "design", "label": "Chosen design",
+             "parameters": [{"name": "k3", "label": "k3", "unit": "N/m"},
+                            {"name": "k4", "label": "k4", "unit": "N/m"},
+                            {"name": "c1", "label": "c1", "unit": "N s/m"},
+                            {"name": "c2", "label": "c2", "unit": "N s/m"}]},
+            {"type": "rms", "road": "run", "velocity": velocity, "outputs": outputs + [weighted],
+             "caption": "RMS values of the chosen design (steady state, Parseval)",
+             "rows": [{"label": "steady state", "source": "steady"}],
+             "comfort": "body_acceleration_wk", "comfort_label": "ISO 2631-1 comfort",
+             "comfort_source": "steady-state a_w, Annex C"},
+            {"type": "history", "road": "run", "velocity": velocity,
+             "time": [0.0, float(dt), int(round(duration / dt))], "window": 0.0,
+             "outputs": history_outputs, "height": 140},
+        ],
+    }
+    return Panel(car, spec)
+
+
+def lookup_panel(title, controls, views, note=None) -> Panel:
+    """A panel whose every control position was computed in Python (e.g. random samples).
+
+    Parameters
+    ----------
+    title : str
+    controls : list of dict
+        Sliders from :func:`~suspension.widgets.control`; each position a view uses must be
+        precomputed.
+    views : list of dict
+        From :func:`lookup_view`.
+    note : str, optional
+        Shown once (what the panel precomputed, or leaves out).
+    """
+    for view in views:
+        if view["control"] is None:
+            continue
+        c = next(c for c in controls if c["name"] == view["control"])
+        count = int(round((c["max"] - c["min"]) / c["step"])) + 1
+        expected = [c["min"] + k * c["step"] for k in range(count)]
+        if not np.allclose(view["positions"], expected, rtol=0, atol=1e-9 * c["step"]):
+            raise ValueError(f"view {view['title']!r}: positions must be every position of "
+                             f"{c['name']!r}, {expected[0]:g} to {expected[-1]:g} by {c['step']:g}")
+        view["positions"] = expected
+    spec = {"title": title, "note": note, "controls": controls, "views": views}
+    return Panel(None, spec)
+
+
+def lookup_view(key, title, xlabel, ylabel, control_name, positions, edges, densities, readouts,
+                colour=None) -> dict:
+    """A step plot (a histogram over ``edges``) looked up by the value of ``control_name``.
+
+    ``densities[k]`` (one value per bin) and ``readouts[k]`` (``[(label, value, digits, unit),
+    ...]``) belong to ``positions[k]``; ``control_name=None`` means one fixed curve.
+    """
+    edges = np.asarray(edges, float)
+    series = []
+    for density in densities:
+        density = np.asarray(density, float)
+        if density.shape != (edges.size - 1,):
+            raise ValueError(f"view {title!r}: each density needs {edges.size - 1} bins, "
+                             f"got {density.shape}")
+        series.append(np.append(density, density[-1]).tolist())
+    return {"type": "lookup", "key": key, "title": title, "xlabel": xlabel, "ylabel": ylabel,
+            "control": control_name, "positions": [float(p) for p in positions],
+            "x": edges.tolist(), "series": series,
+            "readouts": [[[str(a), float(b), int(c), str(d)] for a, b, c, d in r]
+                         for r in readouts], "colour": colour}
+
+
+def road_panel(road, classes, seeds, velocity_range=(5.0, 40.0, 1.0), note=None) -> Panel:
+    """Chapter 3: "Show road": the profile of ``road`` for another class, seed and speed.
+
+    The roads of every seed offered are exported as harmonics (of ``road``'s class); another
+    class of the same seed has the same phases and amplitudes scaled by one factor, which is
+    computed here from the package's roads (and checked to be one factor). The browser sums the
+    harmonics over the road's length.
+
+    Parameters
+    ----------
+    road : RandomRoad
+        The base road (its class, length, wavelengths, step and speed are the defaults).
+    classes : sequence of str
+        ISO 8608 classes offered.
+    seeds : sequence of int
+        Seeds offered (one exported road each).
+    velocity_range : (float, float, float)
+        Speed slider: lowest, highest, step (m/s).
+    """
+    base = road_data(road)
+    scale = {}
+    for letter in classes:
+        _, phasors = road.replace(roughness=letter).complex_amplitudes()
+        _, reference = road.complex_amplitudes()
+        ratios = phasors / reference
+        if not np.allclose(ratios, ratios[0], rtol=1e-12, atol=0.0):
+            raise ValueError(f"class {letter}: the road is not a scaled class {road.roughness} road")
+        scale[letter] = float(ratios[0].real)
+    low, high, step = velocity_range
+    count = int(round(road.length / road.step))
+    spec = {
+        "title": "Show road",
+        "note": note,
+        "controls": [choice("roughness", "class (ISO 8608)", classes, road.roughness),
+                     control("seed", "seed", min(seeds), max(seeds), 1, road.seed),
+                     control("velocity", "velocity (m/s)", low, high, step, road.velocity,
+                             unit="m/s")],
+        "roads": {str(seed): base if seed == road.seed else road_data(road.replace(seed=seed))
+                  for seed in seeds},
+        "views": [{"type": "profile", "road": {"control": "seed"}, "velocity": {"control":
+                   "velocity"}, "scale": scale, "scale_control": "roughness",
+                   "distance": [0.0, road.length / count, count]}],
+    }
+    if list(seeds) != list(range(min(seeds), max(seeds) + 1)):
+        raise ValueError(f"seeds must be consecutive integers, got {list(seeds)}")
+    return Panel(None, spec)
