@@ -101,7 +101,8 @@ def test_frequency_response_matches_batched_frequency_response(module_page, desi
     named = dict(zip(("k3", "k4", "c1", "c2"), design))
     result = run(module_page, """
         const r = P.computePanel(spec, design);
-        return {modes: r.views[0].frequencies, magnitude: r.views[1].magnitude.map(a => Array.from(a))};
+        return {modes: r.views[0].frequencies,
+                magnitude: r.views[1].magnitude.map(a => Array.from(a))};
     """, spec, named)
     reference = suspension.batched_frequency_response(
         CAR, FREQUENCIES, 20.0, designs=[design],
@@ -116,7 +117,8 @@ def test_complex_response_real_and_imaginary_parts(module_page):
     vehicle = spec["vehicle"]
     outputs = list(CAR.outputs)
     result = run(module_page, """
-        const m = P.formMatrices(spec.vehicle, spec.vehicle.values.map((v, i) => v * (1 + 0.3 * i)));
+        const values = spec.vehicle.values.map((v, i) => v * (1 + 0.3 * i));
+        const m = P.formMatrices(spec.vehicle, values);
         const r = P.frequencyResponse(m, spec.vehicle.input_offsets, 13.0, spec.f,
                                       spec.vehicle.outputs.map((_, i) => i));
         return {re: r.re.map(a => Array.from(a)), im: r.im.map(a => Array.from(a))};

@@ -469,7 +469,7 @@ function number(value, digits, key, scale = 1) {
   return span;
 }
 
-function axis(label, log) {
+function axis(label, log, vertical = true) {
   return {
     label,
     font: FONT,
@@ -477,12 +477,17 @@ function axis(label, log) {
     stroke: "#000",
     grid: { stroke: "rgba(0,0,0,0.12)", width: 1 },
     ticks: { stroke: "#000", width: 1, size: 4 },
-    space: log ? 30 : 20,
-    size: 56,
+    space: vertical ? (log ? 30 : 24) : 60,
+    size: vertical ? 60 : 30,
+    labelSize: 18,
+    labelGap: 2,
+    // linear axes: enough significant figures for small steps (uPlot's default rounds them)
+    ...(log ? {} : { values: (u, splits) => splits.map((v) => (v == null ? "" : String(+v.toPrecision(6)))) }),
   };
 }
 
-function makeChart(parent, { title, xlabel, ylabel, logx, logy, series, width, height, registry }) {
+function makeChart(parent, { title, xlabel, ylabel, logx, logy, series, width, height, registry,
+  legend = true }) {
   const options = {
     title,
     width,
@@ -491,8 +496,8 @@ function makeChart(parent, { title, xlabel, ylabel, logx, logy, series, width, h
       x: { time: false, distr: logx ? 3 : 1 },
       y: { distr: logy ? 3 : 1, ...(logy ? {} : { auto: true }) },
     },
-    axes: [axis(xlabel, logx), axis(ylabel, logy)],
-    legend: { show: series.length > 1, live: false },
+    axes: [axis(xlabel, logx, false), axis(ylabel, logy)],
+    legend: { show: legend && series.length > 1, live: false },
     cursor: { drag: { x: false, y: false }, points: { show: false } },
     series: [{ label: xlabel }, ...series],
   };
@@ -522,8 +527,9 @@ const DRAW = {
     };
   },
   response(el, spec, view, { width, registry }) {
-    const charts = view.outputs.map((o) =>
+    const charts = view.outputs.map((o, r) =>
       makeChart(el, {
+        legend: r === 0,
         title: o.title,
         xlabel: "frequency (Hz)",
         ylabel: o.label,
@@ -643,7 +649,7 @@ DRAW.front = (el, spec, view, { width, registry, select }) => {
       x: { time: false, range: (u, low, high) => padded(Math.min(low, x0), Math.max(high, x0)) },
       y: { range: (u, low, high) => padded(Math.min(low, y0), Math.max(high, y0)) },
     },
-    axes: [axis(view.xlabel), axis(view.ylabel)],
+    axes: [axis(view.xlabel, false, false), axis(view.ylabel)],
     legend: { show: false },
     cursor: { drag: { x: false, y: false }, points: { show: false } },
     series: [{}, { stroke: COLOURS[0], fill: COLOURS[0], paths: () => null,
@@ -698,10 +704,21 @@ DRAW.profile = (el, spec, view, { width, registry }) => {
     height: view.height || 240,
     scales: { x: { time: false } },
     axes: [
-      axis("distance x (m)"),
+      axis("distance x (m)", false, false),
       axis("height (mm)"),
-      { ...axis("time at the front tyre (s)"), side: 0, scale: "x", grid: { show: false },
-        values: (u, splits) => splits.map((s) => (s / velocity).toFixed(1)) },
+      { ...axis("time at the front tyre (s)", false, false), side: 0, scale: "x",
+        grid: { show: false },
+        splits: (u, axisIndex, low, high) => {
+          // round times: t = k step, at x = v t
+          const span = (high - low) / velocity;
+          const step = [0.1, 0.2, 0.5, 1, 2, 5, 10, 20, 50].find((s) => span / s <= 10) || 100;
+          const out = [];
+          for (let t = Math.ceil(low / velocity / step) * step; t * velocity <= high; t += step) {
+            out.push(t * velocity);
+          }
+          return out;
+        },
+        values: (u, splits) => splits.map((s) => +(s / velocity).toFixed(2)) },
     ],
     legend: { show: false },
     cursor: { drag: { x: false, y: false }, points: { show: false } },

@@ -109,7 +109,7 @@ def quarter_car_panel(car, frequencies, bump, velocity, controls, duration=3.0, 
              "outputs": _outputs([("body_displacement", "body displacement over the bump", "mm"),
                                   ("travel", "suspension travel over the bump", "mm")],
                                  scale=1000.0),
-             "height": 150},
+             "height": 170},
         ],
     }
     return Panel(car, spec)
@@ -162,7 +162,7 @@ def process_panel(car, controls, road_length=100.0, seed=2017, duration=3.0, dt=
         "views": [
             {"type": "history", "road": {"control": "roughness"}, "velocity": speed,
              "time": [0.0, float(dt), int(round(duration / dt))], "window": float(run_in),
-             "outputs": history_outputs + [dict(weighted, hidden=True)], "height": 150},
+             "outputs": history_outputs + [dict(weighted, hidden=True)], "height": 170},
             {"type": "rms", "road": {"control": "roughness"}, "velocity": speed,
              "outputs": outputs + [weighted],
              "caption": f"RMS values; the road is {road_length:g} m long (seed {seed})",
@@ -210,8 +210,8 @@ def front_panel(car, road, X, F, default_F, duration=3.0, dt=0.0025, note=None) 
                 "label": "a_w (m/s²)", "scale": 1.0, "digits": 3}
     history_outputs = [dict(o, label="m/s²" if o["scale"] == 1.0 else "mm") for o in outputs]
     velocity = float(road.velocity)
-    controls = [control("solution", f"design on the front (1-{len(X)}: least to most front "
-                        "travel)", 0, len(X) - 1, 1, int(np.argmin(F[:, 0])))]
+    controls = [control("solution", f"design on the front (0-{len(X) - 1}: least to most "
+                        "front travel)", 0, len(X) - 1, 1, int(np.argmin(F[:, 0])))]
     spec = {
         "title": f"Evaluate: the front on a class {road.roughness} road at {velocity:g} m/s",
         "note": note,
@@ -241,7 +241,7 @@ def front_panel(car, road, X, F, default_F, duration=3.0, dt=0.0025, note=None) 
              "comfort_source": "steady-state a_w, Annex C"},
             {"type": "history", "road": "run", "velocity": velocity,
              "time": [0.0, float(dt), int(round(duration / dt))], "window": 0.0,
-             "outputs": history_outputs, "height": 140},
+             "outputs": history_outputs, "height": 170},
         ],
     }
     return Panel(car, spec)
@@ -323,7 +323,8 @@ def road_panel(road, classes, seeds, velocity_range=(5.0, 40.0, 1.0), note=None)
         _, reference = road.complex_amplitudes()
         ratios = phasors / reference
         if not np.allclose(ratios, ratios[0], rtol=1e-12, atol=0.0):
-            raise ValueError(f"class {letter}: the road is not a scaled class {road.roughness} road")
+            raise ValueError(
+                f"class {letter}: the road is not a scaled class {road.roughness} road")
         scale[letter] = float(ratios[0].real)
     low, high, step = velocity_range
     count = int(round(road.length / road.step))
