@@ -133,7 +133,7 @@ def test_complex_response_real_and_imaginary_parts(module_page):
 
 
 def process_spec():
-    controls = [control(name, name, 1.0, 1e6, 1.0, getattr(CAR, name))
+    controls = [control(name, name, 0.0, 1e6, 0.1, getattr(CAR, name))
                 for name in ("k3", "k4", "c1", "c2", "ms", "m1", "m2", "k1", "k2")]
     controls.append(control("speed", "speed", 5.0, 40.0, 1.0, 20.0))
     from suspension.widgets import choice
