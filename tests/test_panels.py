@@ -568,3 +568,114 @@ def test_the_esm_carries_uplot_and_loads_nothing():
     assert "import " not in source.split("export default")[0].split("\n// The browser side")[-1]
     for forbidden in ("http://", "https://", "fetch("):
         assert forbidden not in source.split("// The browser side")[1], forbidden
+
+
+# ---------------------------------------------------------------------------------------------
+# The same panel in JupyterLab: live, and its design shared with Python both ways
+
+LAB_CELLS = [
+    "import numpy as np, suspension\n"
+    "from suspension.widgets import control, panels\n"
+    "car = suspension.HalfCar()\n"
+    "panel = panels.half_car_panel(car, np.linspace(0.1, 30.0, 1000), 20.0, [control(\n"
+    "    'k3', 'k3 front spring (N/m)', 8000.0, 60000.0, 1000.0, car.k3, unit='N/m')])\n"
+    "panel",
+    "import time\ntime.sleep(1.0)\nprint('design', panel.design['k3'], 'bounce',"
+    " round(panel.readout['natural_frequencies'][0], 9))",
+    "panel.design = {'k3': 40000.0}",
+]
+
+
+def free_port() -> int:
+    import socket
+
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+@pytest.fixture(scope="module")
+def jupyterlab(tmp_path_factory):
+    """A JupyterLab server on localhost with a notebook holding a panel; yields its URL."""
+    import subprocess
+    import sys
+    import time
+    import urllib.request
+
+    import nbformat
+
+    folder = tmp_path_factory.mktemp("lab")
+    notebook = nbformat.v4.new_notebook()
+    notebook.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3",
+                                       "language": "python"}
+    notebook.cells = [nbformat.v4.new_code_cell(source) for source in LAB_CELLS]
+    nbformat.write(notebook, folder / "panel.ipynb")
+    port, token = free_port(), "suspension-test"
+    lab = Path(sys.executable).with_name("jupyter-lab")
+    environment = dict(os.environ, PATH=f"{Path(sys.executable).parent}{os.pathsep}"
+                       f"{os.environ['PATH']}")
+    server = subprocess.Popen(
+        [str(lab), "--no-browser", "--allow-root", f"--port={port}", "--ServerApp.ip=127.0.0.1",
+         f"--ServerApp.token={token}", f"--notebook-dir={folder}"],
+        stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, env=environment)
+    url = f"http://127.0.0.1:{port}"
+    try:
+        for _ in range(120):
+            try:
+                urllib.request.urlopen(f"{url}/api/status?token={token}", timeout=1)
+                break
+            except OSError:
+                time.sleep(0.5)
+        else:
+            pytest.fail("JupyterLab did not start")
+        yield f"{url}/lab/tree/panel.ipynb?token={token}"
+    finally:
+        server.terminate()
+        server.wait(timeout=30)
+
+
+def test_the_panel_is_live_in_jupyterlab_and_shares_its_design(browser, jupyterlab):
+    context = browser.new_context(viewport={"width": 1300, "height": 1000})
+    page = context.new_page()
+    errors = []
+    missing = []
+    page.on("console", lambda m: errors.append(m.text) if m.type == "error" else None)
+    page.on("response", lambda r: missing.append(r.url) if r.status == 404 else None)
+    page.goto(jupyterlab, wait_until="load")
+    page.wait_for_selector(".jp-Notebook .jp-Cell", timeout=60_000)
+    page.wait_for_selector(".jp-Notebook-ExecutionIndicator[data-status='idle'], "
+                           ".jp-Toolbar-kernelStatus", timeout=60_000)
+    cells = page.locator(".jp-Notebook .jp-Cell")
+
+    def run(index):
+        cells.nth(index).click()
+        page.keyboard.press("Shift+Enter")
+
+    run(0)
+    root = page.locator(".suspension-panel")
+    root.wait_for(timeout=180_000)  # the kernel starts and imports the package
+    slider = root.locator("input[name=k3]")
+    slider.focus()
+    slider.press("End")   # the browser computes: 60 000 N/m
+    expected = CAR.replace(k3=60_000.0).natural_frequencies()
+    page.wait_for_function("() => document.querySelector('.suspension-number').textContent"
+                           f" === '{expected[0]:.2f}'", timeout=10_000)
+    run(1)   # Python reads the design and the browser's readout
+    output = cells.nth(1).locator(".jp-OutputArea-output")
+    output.first.wait_for(timeout=30_000)
+    assert output.first.inner_text().strip() == f"design 60000 bounce {round(expected[0], 9)}"
+    run(2)   # Python sets the design: the slider moves and the panel recomputes
+    expected = CAR.replace(k3=40_000.0).natural_frequencies()
+    page.wait_for_function("() => document.querySelector('.suspension-number').textContent"
+                           f" === '{expected[0]:.2f}'", timeout=30_000)
+    assert slider.input_value() == "40000"
+    number = root.locator(".suspension-number").first
+    assert math.isclose(float(number.get_attribute("data-value")), expected[0], rel_tol=RTOL)
+    context.close()
+    # JupyterLab itself asks its server for optional settings and translations that may not
+    # exist (404 on /api/ or /lab/api/ paths); the panel requests nothing.
+    assert all("/api/" in url for url in missing), missing
+    errors = [text for text in errors if not (
+        missing and text.startswith("Failed to load resource: the server responded with a "
+                                    "status of 404"))]
+    assert not errors, errors
