@@ -38,9 +38,11 @@ def test_vendored_assets_are_complete(tmp_path):
 
         pytest.skip("node_modules missing: make assets")
     target = tmp_path / "vendor"
-    load("vendor_assets").vendor(node_modules, target)
-    for name in ("require.js", "html-manager/embed-amd.js", "mathjax/tex-chtml.js"):
+    load("vendor_assets").vendor(node_modules, target, tmp_path / "widgets")
+    for name in ("require.js", "html-manager/embed-amd.js", "mathjax/tex-chtml.js",
+                 "anywidget/index.js"):
         assert (target / name).is_file()
+    assert (tmp_path / "widgets" / "uPlot.iife.min.js").is_file()
     assert list((target / "html-manager").glob("*.woff2"))
     assert list((target / "mathjax/output/chtml/fonts/woff-v2").glob("*.woff"))
     assert not (tmp_path / "vendor.tmp").exists()

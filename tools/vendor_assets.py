@@ -54,8 +54,9 @@ def anywidget_amd() -> Path:
     return Path(spec.origin).parent / "nbextension" / "index.js"
 
 
-def vendor(node_modules: Path, target: Path) -> None:
-    """Copy the assets into ``target``, replacing what was there (written aside, then moved)."""
+def vendor(node_modules: Path, target: Path, widget_target: Path = WIDGET_VENDOR) -> None:
+    """Copy the assets into ``target``, replacing what was there (written aside, then moved),
+    and uPlot into ``widget_target`` (the package's widget folder)."""
     staging = target.with_name(target.name + ".tmp")
     shutil.rmtree(staging, ignore_errors=True)
     for source, destination in COPIES:
@@ -73,9 +74,9 @@ def vendor(node_modules: Path, target: Path) -> None:
             shutil.copy2(font, staging / "html-manager" / font.name)
     shutil.rmtree(target, ignore_errors=True)
     staging.rename(target)
-    WIDGET_VENDOR.mkdir(parents=True, exist_ok=True)
+    widget_target.mkdir(parents=True, exist_ok=True)
     for source, destination in WIDGET_COPIES:
-        shutil.copy2(node_modules / source, WIDGET_VENDOR / destination)
+        shutil.copy2(node_modules / source, widget_target / destination)
 
 
 if __name__ == "__main__":
