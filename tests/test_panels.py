@@ -634,6 +634,12 @@ def jupyterlab(tmp_path_factory):
         server.wait(timeout=30)
 
 
+def jupyterlab_screenshot() -> str:
+    import tempfile
+
+    return os.path.join(tempfile.gettempdir(), "suspension-jupyterlab-failure.png")
+
+
 def test_the_panel_is_live_in_jupyterlab_and_shares_its_design(browser, jupyterlab):
     context = browser.new_context(viewport={"width": 1300, "height": 1000})
     page = context.new_page()
@@ -643,17 +649,30 @@ def test_the_panel_is_live_in_jupyterlab_and_shares_its_design(browser, jupyterl
     page.on("response", lambda r: missing.append(r.url) if r.status == 404 else None)
     page.goto(jupyterlab, wait_until="load")
     page.wait_for_selector(".jp-Notebook .jp-Cell", timeout=60_000)
-    page.wait_for_selector(".jp-Notebook-ExecutionIndicator[data-status='idle'], "
-                           ".jp-Toolbar-kernelStatus", timeout=60_000)
+    # the kernel is up when the toolbar's execution indicator says idle
+    page.wait_for_selector(".jp-Notebook-ExecutionIndicator[data-status='idle']",
+                           timeout=120_000)
     cells = page.locator(".jp-Notebook .jp-Cell")
 
     def run(index):
-        cells.nth(index).click()
+        cells.nth(index).locator(".jp-InputArea-editor").click()
         page.keyboard.press("Shift+Enter")
 
-    run(0)
     root = page.locator(".suspension-panel")
-    root.wait_for(timeout=180_000)  # the kernel starts and imports the package
+    prompt = cells.nth(0).locator(".jp-InputPrompt")
+    for attempt in range(6):   # a run sent while the session still connects can be dropped
+        run(0)
+        try:
+            page.wait_for_function("(e) => e.textContent.trim() !== '[ ]:'",
+                                   arg=prompt.element_handle(), timeout=15_000)
+            break
+        except Exception:
+            continue
+    try:
+        root.wait_for(timeout=180_000)  # the kernel imports the package and builds the panel
+    except Exception:
+        page.screenshot(path=jupyterlab_screenshot())
+        raise
     slider = root.locator("input[name=k3]")
     slider.focus()
     slider.press("End")   # the browser computes: 60 000 N/m
