@@ -60,6 +60,9 @@ sphinx:
       - book/vendor
       - book/js
     mathjax_path: mathjax/tex-chtml.js
+    html_js_files:
+      - download-notebook.js
+      - accessibility.js
     nb_ipywidgets_js:
       require-config.js: {}
       require.js: {}
@@ -68,7 +71,7 @@ sphinx:
     bibtex_default_style: plain
     html_show_copyright: true
     html_theme_options:
-      use_download_button: false
+      use_download_button: true
       show_navbar_depth: 1
     suppress_warnings:
       - mystnb.unknown_mime_type

@@ -1,0 +1,43 @@
+// Small repairs of the theme's and the widget manager's markup, so that every page passes an
+// axe-core audit (tests/test_accessibility.py). Each is idempotent and re-applied when the
+// widget manager adds its controls after the page has loaded.
+(function () {
+  function repair(root) {
+    // The search button's aria-label ("Search") hides its visible text ("Search Ctrl+K"):
+    // let the button be named by what it shows.
+    for (const button of root.querySelectorAll(".search-button-field[aria-label]")) {
+      button.removeAttribute("aria-label");
+    }
+    // The colour-mode button is named "Color mode"; its three icons carry titles of their own
+    // ("Light", "Dark", ...) that would contradict that name. They are decoration.
+    for (const icon of root.querySelectorAll(".theme-switch-button .theme-switch")) {
+      icon.setAttribute("aria-hidden", "true");
+      icon.removeAttribute("title");
+      for (const title of icon.querySelectorAll("title")) {
+        title.remove();
+      }
+    }
+    // docutils marks the bibliography role="list" but its entries are not list items.
+    for (const list of root.querySelectorAll(".citation-list[role='list']")) {
+      list.removeAttribute("role");
+    }
+    // Widget sliders: name each handle by the description label of its slider.
+    for (const handle of root.querySelectorAll("[role='slider']:not([aria-label])")) {
+      const widget = handle.closest(".widget-slider, .widget-hslider, .widget-inline-hbox");
+      const label = widget && widget.querySelector(".widget-label");
+      if (label && label.textContent.trim()) {
+        handle.setAttribute("aria-label", label.textContent.trim());
+      }
+    }
+    // A panel's picture saved with its widget state has no alt text of its own.
+    for (const image of root.querySelectorAll(".jp-RenderedImage > img:not([alt])")) {
+      image.setAttribute("alt", "The panel's figure at the first settings of its controls; " +
+        "the static figure beside the panel describes what moving them does.");
+    }
+  }
+  document.addEventListener("DOMContentLoaded", () => {
+    repair(document);
+    new MutationObserver(() => repair(document)).observe(document.body,
+      { childList: true, subtree: true });
+  });
+})();
