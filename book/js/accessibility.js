@@ -17,6 +17,11 @@
         title.remove();
       }
     }
+    // A folded code cell's toggle is labelled "Toggle hidden content" but shows "Show code cell
+    // source": let it be named by what it shows.
+    for (const summary of root.querySelectorAll("details > summary[aria-label]")) {
+      summary.removeAttribute("aria-label");
+    }
     // docutils marks the bibliography role="list" but its entries are not list items.
     for (const list of root.querySelectorAll(".citation-list[role='list']")) {
       list.removeAttribute("role");
