@@ -36,6 +36,7 @@ Objectives and constraints carry the units of the problem; the design variables 
 
 from __future__ import annotations
 
+import bisect
 import numbers
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -52,6 +53,7 @@ __all__ = [
     "domination_matrix",
     "constraint_domination_matrix",
     "fast_non_dominated_sort",
+    "non_dominated_rank",
     "crowding_distance",
     "tournament",
     "binary_tournament",
@@ -360,6 +362,269 @@ def _sort_fronts(dominance: np.ndarray) -> tuple[list[np.ndarray], np.ndarray]:
         n_dominating[front] = -1  # removed: never counted again
         front = np.flatnonzero(n_dominating == 0)
     return fronts, rank
+
+
+# ---------------------------------------------------------------------------------------------
+# 2b. Non-dominated ranking that scales
+# ---------------------------------------------------------------------------------------------
+
+#: Points per block of :func:`non_dominated_rank` for 4 or more objectives (the comparisons of
+#: one block with every earlier point are held at once: ``RANK_BLOCK * N`` booleans).
+RANK_BLOCK = 256
+
+
+def non_dominated_rank(F: object, violation: object = None) -> np.ndarray:
+    """The front of every design, as :func:`fast_non_dominated_sort` gives, but in O(N log N).
+
+    The paper's sort compares every pair of designs (O(M N^2) time, an N x N matrix). Sorting
+    the designs lexicographically first removes most of that work: a design can only be
+    dominated by designs **before** it, so each design is placed once, in that order, on the
+    first front none of whose members dominates it (such fronts come first, so the front is
+    found by bisection):
+
+    * 2 objectives: a front's members have ``f2`` falling in ``f1`` order, so "some member
+      dominates p" is "the front's smallest ``f2`` is <= p's". These smallest values rise from
+      front to front, and one binary search places the point. O(N log N).
+    * 3 objectives: each front keeps its *staircase* in (``f2``, ``f3``), the members no other
+      member beats in both; "dominated by the front" is one binary search in the staircase,
+      and the front is found by bisection over the fronts. O(N log^2 N).
+    * 4 or more: blocks of ``RANK_BLOCK`` points are compared with all earlier points at once
+      (numpy), and a point's front is one more than the largest front of its dominators.
+      O(M N^2) comparisons, O(RANK_BLOCK N) memory.
+
+    Identical objective vectors share their front (they do not dominate each other).
+
+    Parameters
+    ----------
+    F : array_like, shape (N, n_obj)
+        Objective values, one row per design (minimized).
+    violation : array_like, shape (N,), optional
+        Total constraint violation of each design (>= 0). When given, constraint-domination
+        (:func:`constrained_dominates`) replaces Pareto dominance: the feasible designs are
+        ranked among themselves, then every distinct violation level (smallest first) is one
+        more front.
+
+    Returns
+    -------
+    ndarray of int, shape (N,)
+        The front of each design, counted from 0, the same as ``fast_non_dominated_sort(F,
+        violation)[1]``.
+    """
+    F = _objective_matrix("F", F)
+    if violation is None:
+        return _pareto_rank(F)
+    return _constrained_rank(F, _violation_vector(violation, F.shape[0]))
+
+
+def _constrained_rank(F: np.ndarray, violation: np.ndarray) -> np.ndarray:
+    """Constraint-domination ranks: feasible designs by Pareto rank, then violation levels."""
+    feasible = violation <= 0.0
+    if np.all(feasible):
+        return _pareto_rank(F)
+    rank = np.empty(F.shape[0], dtype=int)
+    feasible_rank = _pareto_rank(F[feasible])
+    rank[feasible] = feasible_rank
+    n_feasible_fronts = int(feasible_rank.max()) + 1 if feasible_rank.size else 0
+    levels = np.unique(violation[~feasible], return_inverse=True)[1]
+    rank[~feasible] = n_feasible_fronts + levels.ravel()
+    return rank
+
+
+def _pareto_rank(F: np.ndarray) -> np.ndarray:
+    """Pareto ranks: distinct points in lexicographic order, ranked by the rule for n_obj."""
+    n, n_obj = F.shape
+    rank = np.zeros(n, dtype=int)
+    if n == 0:
+        return rank
+    order = np.lexsort(F.T[::-1])  # by f1, then f2, ...: every dominator comes first
+    ordered = F[order]
+    new = np.ones(n, dtype=bool)
+    new[1:] = np.any(ordered[1:] != ordered[:-1], axis=1)
+    distinct = ordered[new]
+    if n_obj == 1:
+        distinct_rank = np.arange(distinct.shape[0])
+    elif n_obj == 2:
+        distinct_rank = _rank_sorted_2d(distinct[:, 1].tolist())
+    elif n_obj == 3:
+        distinct_rank = _rank_sorted_3d(distinct[:, 1].tolist(), distinct[:, 2].tolist())
+    else:
+        distinct_rank = _rank_sorted_blocked(distinct)
+    rank[order] = np.asarray(distinct_rank, dtype=int)[np.cumsum(new) - 1]
+    return rank
+
+
+def _rank_sorted_2d(f2: list) -> list:
+    """Ranks of distinct 2-objective points sorted by (f1, f2), from their f2 values.
+
+    ``lowest[k]`` is the smallest f2 on front k (its last member so far); p is dominated by
+    front k exactly when ``lowest[k] <= p``, and ``lowest`` rises with k, so p's front is the
+    first k with ``lowest[k] > p``: ``bisect_right``.
+    """
+    lowest: list = []
+    rank = []
+    for value in f2:
+        k = bisect.bisect_right(lowest, value)
+        if k == len(lowest):
+            lowest.append(value)
+        else:
+            lowest[k] = value
+        rank.append(k)
+    return rank
+
+
+def _rank_sorted_3d(f2: list, f3: list) -> list:
+    """Ranks of distinct 3-objective points sorted by (f1, f2, f3), from their f2, f3 values.
+
+    Every front keeps its staircase: the (f2, f3) of the members no other member beats in
+    both, f2 rising and f3 falling. p is dominated by the front when the last stair with
+    ``f2 <= p2`` has ``f3 <= p3``. If front k dominates p, so does every earlier front, so p's
+    front is found by bisection; then p joins that front's staircase, replacing the stairs it
+    beats.
+    """
+    stairs_f2: list = []  # one list per front
+    stairs_f3: list = []
+    rank = []
+    bisect_right, bisect_left = bisect.bisect_right, bisect.bisect_left
+    for y, z in zip(f2, f3):
+        low, high = 0, len(stairs_f2)
+        while low < high:
+            middle = (low + high) // 2
+            ys = stairs_f2[middle]
+            i = bisect_right(ys, y) - 1
+            if i >= 0 and stairs_f3[middle][i] <= z:
+                low = middle + 1  # dominated by front `middle`: look further back
+            else:
+                high = middle
+        rank.append(low)
+        if low == len(stairs_f2):
+            stairs_f2.append([y])
+            stairs_f3.append([z])
+            continue
+        ys, zs = stairs_f2[low], stairs_f3[low]
+        start = bisect_left(ys, y)
+        stop = start
+        while stop < len(zs) and zs[stop] >= z:
+            stop += 1
+        ys[start:stop] = [y]
+        zs[start:stop] = [z]
+    return rank
+
+
+def _rank_sorted_blocked(points: np.ndarray, block: int = RANK_BLOCK) -> np.ndarray:
+    """Ranks of distinct points sorted lexicographically, any number of objectives.
+
+    A point's rank is one more than the largest rank of the points that dominate it (all of
+    them earlier; for distinct points "no worse everywhere" is domination). Each block is
+    compared with everything before it in one broadcast; inside a block the ranks are settled
+    by relaxing until nothing changes.
+    """
+    n = points.shape[0]
+    rank = np.zeros(n, dtype=int)
+    for start in range(0, n, block):
+        stop = min(start + block, n)
+        current = points[start:stop]
+        no_worse = np.all(points[:stop, None, :] <= current[None, :, :], axis=2)  # (stop, B)
+        earlier = no_worse[:start]
+        block_rank = np.where(earlier, rank[:start, None], -1).max(axis=0, initial=-1) + 1
+        inside = np.triu(no_worse[start:stop], k=1)  # inside[q, p]: earlier q dominates p
+        while True:
+            candidate = np.where(inside, block_rank[:, None], -1).max(axis=0, initial=-1) + 1
+            updated = np.maximum(block_rank, candidate)
+            if np.array_equal(updated, block_rank):
+                break
+            block_rank = updated
+        rank[start:stop] = block_rank
+    return rank
+
+
+def _crowding_by_front(F: np.ndarray, rank: np.ndarray) -> np.ndarray:
+    """:func:`crowding_distance` of every design within its own front, all fronts at once.
+
+    Each objective is sorted once by (front, value), stably, so ties stay in row order as in
+    the per-front ``_crowding_of_distinct_points``, and the same arithmetic follows on the
+    whole matrix: the fronts are consecutive runs in every column, their first and last
+    positions the boundary designs. Only the first copy of repeated objective vectors takes
+    part; the others get 0.
+    """
+    n, n_obj = F.shape
+    distance = np.zeros(n)
+    if n == 0:
+        return distance
+    orders = _orders_by_front(F, rank)
+    first = _first_copies_by_front(F, rank, orders[:, 0])
+    if first is not None:  # repeated objective vectors: keep the first copies, sort again
+        distance[first] = _crowding_by_front(F[first], rank[first])
+        return distance
+    sizes = np.bincount(rank)
+    sizes = sizes[sizes > 0]
+    last = np.cumsum(sizes) - 1
+    front_start = last - sizes + 1
+    columns = np.arange(n_obj)
+    values = F[orders, columns]
+    span = np.repeat(values[last] - values[front_start], sizes, axis=0)
+    flat = span == 0.0
+    gaps = np.full(F.shape, np.inf)  # boundary designs stay infinite
+    gaps[1:-1] = (values[2:] - values[:-2]) / np.where(flat[1:-1], 1.0, span[1:-1])
+    gaps[last] = np.inf
+    gaps[front_start] = np.inf
+    gaps[flat] = 0.0
+    contributions = np.empty_like(gaps)
+    contributions[orders, columns] = gaps
+    distance = contributions.sum(axis=1)
+    small = np.repeat(sizes <= 2, sizes)  # fronts of one or two distinct designs
+    distance[orders[small, 0]] = np.inf
+    return distance
+
+
+def _orders_by_front(F: np.ndarray, rank: np.ndarray) -> np.ndarray:
+    """Column k: the row order sorting objective k within each front (stable), fronts first."""
+    return np.stack([np.lexsort((F[:, k], rank)) for k in range(F.shape[1])], axis=1)
+
+
+def _first_copies_by_front(F: np.ndarray, rank: np.ndarray, order: np.ndarray):
+    """Rows (ascending) that do not repeat an earlier row of their front; None if none repeat.
+
+    ``order`` sorts the first objective within each front; without two equal neighbours there
+    no row can repeat another, and the full comparison is skipped.
+    """
+    f1 = F[order, 0]
+    if not np.any((f1[1:] == f1[:-1]) & (rank[order[1:]] == rank[order[:-1]])):
+        return None
+    keys = [F[:, k] for k in range(F.shape[1] - 1, -1, -1)] + [rank]
+    by_row = np.lexsort(keys)  # stable: equal rows stay in row order
+    ordered, ordered_rank = F[by_row], rank[by_row]
+    repeat = np.zeros(F.shape[0], dtype=bool)
+    repeat[1:] = np.all(ordered[1:] == ordered[:-1], axis=1) & (
+        ordered_rank[1:] == ordered_rank[:-1]
+    )
+    if not np.any(repeat):
+        return None
+    return np.sort(by_row[~repeat])
+
+
+def _survive_ranked(
+    F: np.ndarray, rank: np.ndarray, n_survivors: int
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """:func:`elitist_survival` from ranks, without a loop over fronts.
+
+    The fronts that fit are taken whole, in (front, row) order; crowding distances are computed
+    on them and on the front that is cut (:func:`_crowding_by_front`), and the cut front keeps
+    its most isolated designs (ties by row). Gives what the per-front ``_survive`` gives.
+    """
+    sizes = np.bincount(rank)
+    taken = np.cumsum(sizes)
+    cut = int(np.searchsorted(taken, n_survivors))  # the front where the n-th survivor lies
+    candidates = np.flatnonzero(rank <= cut)
+    crowding = np.zeros(F.shape[0])
+    crowding[candidates] = _crowding_by_front(F[candidates], rank[candidates])
+    whole = candidates[rank[candidates] < cut]
+    whole = whole[np.argsort(rank[whole], kind="stable")]
+    last = candidates[rank[candidates] == cut]
+    room = n_survivors - whole.size
+    if last.size > room:
+        last = last[np.argsort(-crowding[last], kind="stable")[:room]]
+    survivors = np.concatenate([whole, last])
+    return survivors, rank[survivors], crowding[survivors]
 
 
 # ---------------------------------------------------------------------------------------------
@@ -698,17 +963,17 @@ def cross_sbx(
     exchanged = rng.random((n_matings, n_var)) < exchange_probability
 
     active = mated[:, None] & crossed & (np.abs(parents_a - parents_b) > SBX_EPS)
-    rows, columns = np.nonzero(active)
-    a, b = parents_a[rows, columns], parents_b[rows, columns]
+    cells = np.flatnonzero(active)  # (mating, variable) pairs crossed, as flat indices
+    columns = cells % n_var
+    children_a = np.array(parents_a, dtype=float, order="C")  # copies; ravel() is a view
+    children_b = np.array(parents_b, dtype=float, order="C")
+    a, b = children_a.ravel()[cells], children_b.ravel()[cells]
     c1, c2 = sbx_children(
-        np.minimum(a, b), np.maximum(a, b), lower[columns], upper[columns], eta, u[rows, columns]
+        np.minimum(a, b), np.maximum(a, b), lower[columns], upper[columns], eta, u.ravel()[cells]
     )
-    swap = exchanged[rows, columns]
-
-    children_a = parents_a.copy()
-    children_b = parents_b.copy()
-    children_a[rows, columns] = np.where(swap, c2, c1)
-    children_b[rows, columns] = np.where(swap, c1, c2)
+    swap = exchanged.ravel()[cells]
+    children_a.ravel()[cells] = np.where(swap, c2, c1)
+    children_b.ravel()[cells] = np.where(swap, c1, c2)
     return children_a, children_b
 
 
@@ -803,10 +1068,12 @@ def mutate_polynomial(
     design_mutated = rng.random(n) < probability
     variable_mutated = rng.random((n, n_var)) < variable_probability
     u = rng.random((n, n_var))
-    rows, columns = np.nonzero(design_mutated[:, None] & variable_mutated)
-    result = np.array(X, dtype=float)
-    result[rows, columns] = polynomial_perturbation(
-        result[rows, columns], lower[columns], upper[columns], eta, u[rows, columns]
+    cells = np.flatnonzero(design_mutated[:, None] & variable_mutated)
+    columns = cells % n_var
+    result = np.array(X, dtype=float, order="C")  # a copy; ravel() is a view
+    values = result.ravel()
+    values[cells] = polynomial_perturbation(
+        values[cells], lower[columns], upper[columns], eta, u.ravel()[cells]
     )
     return result
 
@@ -921,11 +1188,28 @@ def new_unique_rows(candidates: np.ndarray, existing: np.ndarray | None = None) 
     candidates = np.asarray(candidates, dtype=float)
     n_existing = 0 if existing is None else len(existing)
     rows = candidates if n_existing == 0 else np.vstack([existing, candidates])
-    # np.unique reports the first occurrence of each distinct row (it sorts stably).
-    first = np.unique(_row_keys(rows), return_index=True)[1]
-    keep = np.zeros(rows.shape[0], dtype=bool)
-    keep[first] = True
+    keep = np.ones(rows.shape[0], dtype=bool)
+    suspects = _rows_sharing_a_sum(rows)  # equal rows have equal sums: only these can repeat
+    if suspects.size:
+        # np.unique reports the first occurrence of each distinct row (it sorts stably).
+        first = np.unique(_row_keys(rows[suspects]), return_index=True)[1]
+        keep[suspects] = False
+        keep[suspects[first]] = True
     return keep[n_existing:]
+
+
+def _rows_sharing_a_sum(rows: np.ndarray) -> np.ndarray:
+    """Indices (ascending) of the rows whose sum is not unique (all rows if any is not finite)."""
+    sums = rows.sum(axis=1)
+    if not np.all(np.isfinite(sums)):
+        return np.arange(rows.shape[0])
+    order = np.argsort(sums)
+    ordered = sums[order]
+    tied = np.zeros(rows.shape[0], dtype=bool)
+    same = ordered[1:] == ordered[:-1]
+    tied[1:] |= same
+    tied[:-1] |= same
+    return np.sort(order[tied])
 
 
 def elitist_survival(
@@ -1461,8 +1745,7 @@ def nsga2(
         n_obj = F.shape[1]
         V, n_con = _total_violation(constraints, X, None)
         n_evaluations = pop_size
-        fronts, rank = _sort(F, V)
-        survivors, rank, crowding = _survive(F, fronts, rank, pop_size)
+        survivors, rank, crowding = _survive_ranked(F, _constrained_rank(F, V), pop_size)
         X, F, V = X[survivors], F[survivors], V[survivors]
         number = 1
     else:
@@ -1490,8 +1773,7 @@ def nsga2(
         X = np.vstack([X, offspring])
         F = np.vstack([F, F_offspring])
         V = np.concatenate([V, V_offspring])
-        fronts, rank = _sort(F, V)
-        survivors, rank, crowding = _survive(F, fronts, rank, pop_size)
+        survivors, rank, crowding = _survive_ranked(F, _constrained_rank(F, V), pop_size)
         X, F, V = X[survivors], F[survivors], V[survivors]
         number += 1
 
@@ -1509,12 +1791,6 @@ def nsga2(
         n_evaluations=n_evaluations,
         seed=seed,
     )
-
-
-def _sort(F: np.ndarray, V: np.ndarray) -> tuple[list[np.ndarray], np.ndarray]:
-    if np.any(V > 0.0):
-        return _sort_fronts(_constraint_domination_matrix(F, V))
-    return _sort_fronts(_domination_matrix(F))
 
 
 def _total_violation(constraints, X, n_con):
