@@ -37,6 +37,7 @@ from suspension.multiobjective import (
     mutate_polynomial,
     mutate_random_reset,
     new_unique_rows,
+    non_dominated_rank,
     nsga2,
     one_point_crossover,
     polynomial_perturbation,
@@ -45,6 +46,7 @@ from suspension.multiobjective import (
     sbx_spread_factor,
     tournament,
 )
+from suspension import multiobjective as mo
 from suspension.zdt import ZDT1, ZDT4
 
 FAST = settings(max_examples=60, deadline=None)
@@ -207,6 +209,131 @@ def test_sort_rejects_bad_input():
         fast_non_dominated_sort([[1.0, 2.0], [2.0, 1.0]], violation=[0.0])
     with pytest.raises(ValueError, match=r"violation must be finite and >= 0"):
         fast_non_dominated_sort([[1.0, 2.0], [2.0, 1.0]], violation=[0.0, -1.0])
+
+
+# ---------------------------------------------------------------------------------------------
+# Fast ranking (non_dominated_rank), compared with the paper's sort
+# ---------------------------------------------------------------------------------------------
+
+# Small integer values in 1 to 5 objectives: ties, duplicates, chains; every ranking rule.
+integer_sets_any_m = hnp.arrays(
+    np.float64,
+    st.tuples(st.integers(0, 40), st.integers(1, 5)),
+    elements=st.integers(0, 3).map(float),
+)
+
+
+def violation_levels(data, n):
+    values = data.draw(st.lists(st.sampled_from([0.0, 0.0, 0.5, 1.0]), min_size=n, max_size=n))
+    return np.array(values)
+
+
+@FAST
+@given(integer_sets_any_m, st.data())
+def test_fast_rank_equals_paper_sort_on_tied_and_duplicated_points(F, data):
+    np.testing.assert_array_equal(non_dominated_rank(F), fast_non_dominated_sort(F)[1])
+    violation = violation_levels(data, len(F))
+    np.testing.assert_array_equal(
+        non_dominated_rank(F, violation), fast_non_dominated_sort(F, violation)[1]
+    )
+
+
+@pytest.mark.parametrize("n_obj", [2, 3, 4, 5])
+@pytest.mark.parametrize("seed", range(3))
+def test_fast_rank_equals_paper_sort_on_random_points(n_obj, seed):
+    rng = np.random.default_rng(seed)
+    F = rng.random((700, n_obj))  # more than one block of 256 for 4 and 5 objectives
+    F[::7] = F[1::7][: len(F[::7])]  # and some exact duplicates
+    F[::11, 0] = -0.0 * F[::11, 0]  # -0.0 and 0.0 are the same value
+    F[1::11, 0] = 0.0
+    np.testing.assert_array_equal(non_dominated_rank(F), fast_non_dominated_sort(F)[1])
+    violation = np.where(rng.random(700) < 0.3, rng.integers(1, 4, 700) / 4.0, 0.0)
+    np.testing.assert_array_equal(
+        non_dominated_rank(F, violation), fast_non_dominated_sort(F, violation)[1]
+    )
+    everything_infeasible = 1.0 + violation
+    np.testing.assert_array_equal(
+        non_dominated_rank(F, everything_infeasible),
+        fast_non_dominated_sort(F, everything_infeasible)[1],
+    )
+
+
+@pytest.mark.parametrize("block", [1, 2, 7])
+def test_blocked_ranking_independent_of_the_block_size(block):
+    rng = np.random.default_rng(5)
+    F = rng.integers(0, 4, (60, 4)).astype(float)
+    points = np.unique(F, axis=0)  # distinct, lexicographically sorted, as the sweep needs
+    np.testing.assert_array_equal(
+        mo._rank_sorted_blocked(points, block=block), fast_non_dominated_sort(points)[1]
+    )
+
+
+@pytest.mark.parametrize("n_obj", [2, 3, 4])
+def test_fast_rank_of_a_grid_is_the_sum_of_the_coordinates(n_obj):
+    # On the integer grid {0..k-1}^M the point x is dominated exactly by the points below it,
+    # and the longest chain down to the origin has sum(x) steps: rank = sum of coordinates.
+    # Independent of any sort; 13 824 points for three objectives, shuffled.
+    k = {2: 120, 3: 24, 4: 9}[n_obj]
+    grid = np.stack(np.meshgrid(*[np.arange(k)] * n_obj, indexing="ij"), -1).reshape(-1, n_obj)
+    grid = grid[np.random.default_rng(0).permutation(len(grid))].astype(float)
+    np.testing.assert_array_equal(non_dominated_rank(grid), grid.sum(axis=1).astype(int))
+    # A chain (each point dominates the next) and a front (no point dominates another).
+    t = np.linspace(0.0, 1.0, 5000)
+    chain = np.column_stack([t] * n_obj)
+    np.testing.assert_array_equal(non_dominated_rank(chain), np.arange(5000))
+    front = np.column_stack([t, 1.0 - t] + [np.full_like(t, 0.5)] * (n_obj - 2))
+    np.testing.assert_array_equal(non_dominated_rank(front), np.zeros(5000, dtype=int))
+
+
+def test_fast_rank_small_sets_and_bad_input():
+    assert non_dominated_rank(np.zeros((0, 3))).shape == (0,)
+    np.testing.assert_array_equal(non_dominated_rank(HAND_F), [0, 0, 0, 1, 1, 2, 3])
+    np.testing.assert_array_equal(non_dominated_rank([[2.0], [1.0], [2.0], [3.0]]), [1, 0, 1, 2])
+    with pytest.raises(ValueError, match=r"F must be a 2-D array"):
+        non_dominated_rank([1.0, 2.0])
+    with pytest.raises(ValueError, match=r"rows \[1\]"):
+        non_dominated_rank([[1.0, 2.0], [np.inf, 1.0]])
+    with pytest.raises(ValueError, match=r"violation must be finite and >= 0"):
+        non_dominated_rank([[1.0, 2.0], [2.0, 1.0]], violation=[0.0, -1.0])
+
+
+@FAST
+@given(integer_sets_any_m, st.data())
+def test_survival_of_all_fronts_at_once_equals_the_per_front_survival(F, data):
+    # nsga2's survival (ranks from the fast sort, crowding of all fronts at once) must choose
+    # the same designs in the same order, with the same ranks and crowding bit for bit, as the
+    # teaching version elitist_survival (paper's sort, one front after another).
+    violation = violation_levels(data, len(F)) if data.draw(st.booleans()) else None
+    n_survivors = data.draw(st.integers(0, len(F)))
+    expected = elitist_survival(F, n_survivors, violation)
+    rank = non_dominated_rank(F, violation)
+    got = mo._survive_ranked(F, rank, n_survivors)
+    for got_part, expected_part in zip(got, expected, strict=True):
+        np.testing.assert_array_equal(got_part, expected_part)
+
+
+@pytest.mark.parametrize("n_obj", [2, 3])
+def test_crowding_of_all_fronts_at_once_equals_front_by_front(n_obj):
+    rng = np.random.default_rng(n_obj)
+    F = np.round(rng.random((400, n_obj)), 2)  # ties and duplicates
+    F[5] = F[6]
+    fronts, rank = fast_non_dominated_sort(F)
+    expected = np.zeros(len(F))
+    for front in fronts:
+        expected[front] = crowding_distance(F[front])
+    np.testing.assert_array_equal(mo._crowding_by_front(F, rank), expected)
+
+
+def test_new_unique_rows_with_equal_sums_and_many_copies():
+    rng = np.random.default_rng(3)
+    pool = rng.integers(0, 3, (12, 4)).astype(float)  # few distinct rows, many equal sums
+    existing, candidates = pool[rng.integers(0, 12, 30)], pool[rng.integers(0, 12, 40)]
+    rows = np.vstack([existing, candidates])
+    first_copy = [not any(np.array_equal(rows[j], rows[i]) for j in range(i)) for i in
+                  range(len(rows))]
+    np.testing.assert_array_equal(new_unique_rows(candidates, existing), first_copy[30:])
+    swapped = np.array([[1.0, 2.0], [2.0, 1.0], [1.0, 2.0]])  # equal sums, two distinct rows
+    np.testing.assert_array_equal(new_unique_rows(swapped), [True, True, False])
 
 
 # ---------------------------------------------------------------------------------------------
