@@ -19,6 +19,7 @@ from suspension.integrate import (
     rk_step,
     solve_fixed,
     solve_rk45,
+    solve_rk45_batch,
 )
 
 
@@ -325,3 +326,96 @@ def test_step_size_too_small_raises():
     # dy/dt = y^2 blows up at t = 1: the step size collapses before t_end.
     with pytest.raises(integrate.IntegrationError, match="round-off level"):
         solve_rk45(lambda t, y: y**2, (0.0, 2.0), [1.0])
+
+
+# ------------------------------------------------------------------------ batch of systems
+
+
+def oscillators(omegas, zetas):
+    """fun(t, Y) of damped oscillators y'' + 2 zeta omega y' + omega^2 y = 0, one per row."""
+    omegas, zetas = np.asarray(omegas), np.asarray(zetas)
+
+    def fun(t, Y):
+        return np.column_stack([Y[:, 1], -(omegas**2) * Y[:, 0] - 2 * zetas * omegas * Y[:, 1]])
+
+    return fun
+
+
+def oscillator_exact(t, omega, zeta):
+    """Closed form from y(0) = 1, y'(0) = 0 (underdamped)."""
+    damped = omega * np.sqrt(1.0 - zeta**2)
+    decay = np.exp(-zeta * omega * t)
+    y = decay * (np.cos(damped * t) + zeta * omega / damped * np.sin(damped * t))
+    dy = -decay * omega**2 / damped * np.sin(damped * t)
+    return np.column_stack([y, dy])
+
+
+def test_batch_of_one_takes_the_steps_of_solve_rk45():
+    t_eval = np.linspace(0.0, 5.0, 41)
+    single = solve_rk45(forced_oscillator, (0.0, 5.0), [1.0, 0.0], t_eval=t_eval)
+    batch = solve_rk45_batch(lambda t, Y: forced_oscillator(t, Y[0])[None], (0.0, 5.0),
+                             [[1.0, 0.0]], t_eval=t_eval)
+    assert (batch.n_accepted, batch.n_rejected) == (single.n_accepted, single.n_rejected)
+    np.testing.assert_allclose(batch.step_sizes, single.step_sizes, rtol=1e-12)
+    np.testing.assert_allclose(batch.y[0], single.y, rtol=0, atol=1e-12)
+    assert batch.nfev == single.nfev
+
+
+def test_batch_shares_the_step_of_its_hardest_system():
+    omegas, zetas = np.array([1.0, 5.0, 30.0]), np.array([0.05, 0.2, 0.01])
+    t_eval = np.linspace(0.0, 3.0, 31)
+    y0 = np.tile([1.0, 0.0], (3, 1))
+    batch = solve_rk45_batch(oscillators(omegas, zetas), (0.0, 3.0), y0, t_eval=t_eval,
+                             rtol=1e-8, atol=1e-10)
+    assert batch.y.shape == (3, 31, 2)
+    alone = []
+    for i, (omega, zeta) in enumerate(zip(omegas, zetas)):
+        exact = oscillator_exact(t_eval, omega, zeta)
+        scale = np.abs(exact).max(axis=0)
+        assert np.all(np.abs(batch.y[i] - exact) <= 1e-6 * scale)
+        single = solve_rk45(lambda t, y, i=i: oscillators(omegas[i:i + 1], zetas[i:i + 1])(
+            t, y[None])[0], (0.0, 3.0), [1.0, 0.0], t_eval=t_eval, rtol=1e-8, atol=1e-10)
+        assert np.all(np.abs(batch.y[i] - single.y) <= 1e-6 * scale)
+        alone.append(single.n_accepted)
+    # the stiff-enough 30 rad/s oscillator sets the pace: at least as many steps as it alone
+    assert batch.n_accepted >= max(alone) == alone[2]
+
+
+def test_batch_forcing_is_added_at_the_stage_times():
+    # y' = cos(t) for three systems with different gains: y = gain * sin(t).
+    gains = np.array([1.0, 2.0, -0.5])
+    C = DORMAND_PRINCE.C[1:]
+    seen = []
+
+    def forcing(t, h):
+        seen.append((t, h))
+        return (gains[None, :, None] * np.cos(t + C * h)[:, None, None])
+
+    t_eval = np.linspace(0.0, 6.0, 13)
+    sol = solve_rk45_batch(lambda t, Y: np.zeros_like(Y), (0.0, 6.0), np.zeros((3, 1)),
+                           t_eval=t_eval, rtol=1e-9, atol=1e-12, forcing=forcing)
+    np.testing.assert_allclose(sol.y[:, :, 0], gains[:, None] * np.sin(t_eval), atol=1e-8)
+    assert seen[0] == (0.0, 0.0) and all(h > 0 for _, h in seen[2:])
+
+
+def test_batch_default_output_and_max_step():
+    sol = solve_rk45_batch(oscillators([2.0, 3.0], [0.1, 0.1]), (0.0, 1.0),
+                           np.tile([1.0, 0.0], (2, 1)), max_step=0.01)
+    assert sol.t[0] == 0.0 and sol.t[-1] == 1.0 and sol.y.shape == (2, sol.t.size, 2)
+    assert np.all(sol.step_sizes <= 0.01 + 1e-15)
+
+
+@pytest.mark.parametrize("kwargs, match", [
+    (dict(y0=[1.0, 0.0]), r"y0 must be an \(N, n\) array"),
+    (dict(rtol=1e-20), "rtol must be at least"),
+    (dict(atol=[1e-9, 1e-9, 1e-9]), "atol must be a non-negative number or an array of shape"),
+    (dict(t_span=(1.0, 0.0)), "t_span must be increasing"),
+    (dict(fun=lambda t, Y: Y[:, :1]), r"fun\(t, Y\) must return shape \(2, 2\)"),
+    (dict(forcing="road"), "must be callables"),
+])
+def test_batch_rejects_bad_input(kwargs, match):
+    arguments = dict(fun=oscillators([1.0, 2.0], [0.1, 0.1]), t_span=(0.0, 1.0),
+                     y0=np.tile([1.0, 0.0], (2, 1)))
+    arguments.update(kwargs)
+    with pytest.raises(ValueError, match=match):
+        solve_rk45_batch(**arguments)

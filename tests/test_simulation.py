@@ -11,8 +11,9 @@ from suspension.comfort import wk_magnitude
 from suspension.frequency import rms_response
 from suspension.half_car import HalfCar
 from suspension.quarter_car import QuarterCar
-from suspension.road import HarmonicRoad, RandomRoad
-from suspension.simulation import foh_discretization, simulate
+from suspension.problem import default_bounds
+from suspension.road import BumpRoad, HarmonicRoad, RandomRoad
+from suspension.simulation import _RoadForcing, foh_discretization, simulate
 
 VELOCITY = 20.0
 # Wavenumbers 0.05, 0.1 and 0.25 cycles/m at 20 m/s: 1, 2 and 5 Hz, a road periodic in 1 s.
@@ -117,12 +118,65 @@ def test_batch_exact_equals_one_design_at_a_time():
 
 
 def test_batch_rk45_runs_each_design():
+    # All designs share one step (the worst design's), so each design's history equals its own
+    # integration within the tolerance (stated in simulate: 1e-4 of the peak, RMS 1e-5).
     car = HalfCar()
     batch = simulate(car, PERIODIC_ROAD, VELOCITY, 0.3, 1e-3, method="rk45", designs=DESIGNS[:2])
     single = simulate(car.replace(k3=30_000.0, k4=15_000.0, c1=800.0, c2=2500.0), PERIODIC_ROAD,
                       VELOCITY, 0.3, 1e-3, method="rk45")
-    np.testing.assert_array_equal(batch["body_acceleration"][1], single["body_acceleration"])
+    for name in single.keys():
+        peak = np.abs(single[name]).max()
+        np.testing.assert_allclose(batch[name][1], single[name], rtol=0, atol=1e-4 * peak)
     assert batch.cost["nfev"] > single.cost["nfev"]
+    assert batch.cost["nfev"] == 2 * (batch.cost["nfev"] // 2)  # counted for both designs
+
+
+@pytest.mark.parametrize("road", [
+    PERIODIC_ROAD,
+    RandomRoad(length=100.0, min_wavelength=0.5, max_wavelength=20.0, seed=3),
+    BumpRoad(height=0.05, length=0.5, start=2.0),
+], ids=["periodic", "random", "bump"])
+def test_batch_rk45_equals_per_design_solve_ivp_within_tolerance(road):
+    # The stated tolerance of simulate(..., designs=...) by "rk45" (rtol 1e-6, atol 1e-9):
+    # every output within 1e-4 of its peak of scipy's solve_ivp run design by design with the
+    # same tolerances, and every RMS within 1e-5 (relative). Measured: 3e-6 and 7e-8.
+    car = HalfCar()
+    rng = np.random.default_rng(1)
+    bounds = default_bounds(car)
+    designs = bounds[:, 0] + rng.random((6, 4)) * (bounds[:, 1] - bounds[:, 0])
+    options = dict(max_step=0.02) if isinstance(road, BumpRoad) else {}
+    ours = simulate(car, road, 15.0, 1.5, 2e-3, method="rk45", designs=designs, **options)
+    reference = simulate(car, road, 15.0, 1.5, 2e-3, method="scipy", designs=designs, **options)
+    ours_rms, reference_rms = ours.rms(), reference.rms()
+    for name in ("body_acceleration", "pitch_acceleration", "travel_front", "travel_rear",
+                 "tire_force_front", "tire_force_rear"):
+        peak = np.abs(reference[name]).max(axis=1, keepdims=True)
+        assert np.all(np.abs(ours[name] - reference[name]) <= 1e-4 * peak), name
+        np.testing.assert_allclose(ours_rms[name], reference_rms[name], rtol=1e-5, err_msg=name)
+
+
+def test_road_forcing_by_angle_addition_equals_the_road():
+    # The batch integrator's road term: heights at t + c h from those at t by rotations,
+    # carried over 1000 steps of varying size, against road.at_time itself.
+    road = RandomRoad(roughness="C", velocity=20.0)
+    car = HalfCar()
+    delay = (car.a + car.b) / 20.0
+    B = np.zeros((1, 1, 2))
+    B[0, 0] = [1.0, 0.0]  # picks the front height
+    nodes = np.array([0.2, 0.3, 0.8, 8 / 9, 1.0, 1.0])
+    front = _RoadForcing(road, 20.0, (0.0, delay), None, B, nodes)
+    B_rear = np.zeros((1, 1, 2))
+    B_rear[0, 0] = [0.0, 1.0]
+    rear = _RoadForcing(road, 20.0, (0.0, delay), None, B_rear, nodes)
+    steps = np.random.default_rng(0).uniform(1e-4, 8e-3, 1000)
+    t, worst = 0.0, 0.0
+    for h in steps:
+        times = t + nodes * h
+        worst = max(worst,
+                    np.abs(front(t, h)[:, 0, 0] - road.at_time(times)).max(),
+                    np.abs(rear(t, h)[:, 0, 0] - road.at_time(times, delay=delay)).max())
+        t = t + h
+    assert worst < 1e-14  # m, against heights of about 1e-2 m
 
 
 @pytest.mark.parametrize("car", [QuarterCar(), HalfCar()], ids=["quarter", "half"])

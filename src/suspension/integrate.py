@@ -56,6 +56,7 @@ __all__ = [
     "dense_output",
     "solve_fixed",
     "solve_rk45",
+    "solve_rk45_batch",
 ]
 
 #: The step-size controller multiplies the asymptotically optimal step by this safety factor.
@@ -609,3 +610,192 @@ def solve_rk45(
     times = np.concatenate(out_t) if out_t else np.empty(0)
     states = np.concatenate(out_y) if out_y else np.empty((0, y.size))
     return _frozen_solution(times, states, counted.calls, len(steps), n_rejected, steps, "rk45")
+
+
+# --------------------------------------------------------------------------------------------
+# Many systems at once: one shared step for a batch.
+# --------------------------------------------------------------------------------------------
+
+
+def _batch_norms(error: np.ndarray, y: np.ndarray, y_new: np.ndarray, rtol: float, atol):
+    """:func:`error_norm` of every system of a batch at once: shape (N,) from (N, n) arrays."""
+    scaled = error / (atol + np.maximum(np.abs(y), np.abs(y_new)) * rtol)
+    return np.sqrt(np.add.reduce(scaled * scaled, axis=1) / y.shape[1])
+
+
+def _batch_initial_step(rhs, t0, y0, f0, t_bound, error_order, rtol, atol, max_step) -> float:
+    """:func:`initial_step` for a batch: the smallest of the systems' starting steps.
+
+    Every system's first guess ``h0`` comes from its own ``y0`` and ``f0``; the Euler probe is
+    taken with the smallest guess for all systems together (one evaluation of ``rhs(t, Y)``),
+    and the step returned is the smallest of the systems' resulting steps.
+    """
+    interval = abs(t_bound - t0)
+    scale = atol + np.abs(y0) * rtol
+    d0 = np.sqrt(np.mean((y0 / scale) ** 2, axis=1))
+    d1 = np.sqrt(np.mean((f0 / scale) ** 2, axis=1))
+    small = (d0 < 1e-5) | (d1 < 1e-5)
+    h0 = np.where(small, 1e-6, 0.01 * d0 / np.where(small, 1.0, d1))
+    h0 = float(min(h0.min(), interval))
+    f1 = rhs(t0 + h0, y0 + h0 * f0)
+    d2 = np.sqrt(np.mean(((f1 - f0) / scale) ** 2, axis=1)) / h0
+    largest = np.maximum(d1, d2)
+    tiny = largest <= 1e-15
+    h1 = np.where(tiny, max(1e-6, h0 * 1e-3),
+                  (0.01 / np.where(tiny, 1.0, largest)) ** (1.0 / (error_order + 1)))
+    return float(min(100.0 * h0, h1.min(), interval, max_step))
+
+
+def solve_rk45_batch(
+    fun: Callable,
+    t_span,
+    y0,
+    t_eval=None,
+    rtol: float = 1e-6,
+    atol=1e-9,
+    max_step: float = np.inf,
+    forcing: Callable | None = None,
+) -> Solution:
+    """Integrate N systems ``dy_i/dt = f_i(t, y_i)`` together by Dormand-Prince 5(4).
+
+    The same method and controller as :func:`solve_rk45`, on a batch: every step is taken by
+    all systems with **one shared step size**, accepted when the error norm of **every** system
+    (:func:`error_norm` of each row) is at most 1, and the next step follows from the largest
+    of those norms -- the worst system controls the step. Each system therefore meets its own
+    tolerance on every step, with steps no longer than it would choose alone; the batch costs
+    the steps of its hardest member, but each step is one vectorized operation on all of them.
+
+    An input that depends on time only (a road) can be given apart as ``forcing``: it is
+    evaluated once per step attempt, at all its stage times together, for every system.
+
+    Parameters
+    ----------
+    fun : callable
+        ``fun(t, Y) -> dY/dt`` (without the forcing) for ``Y`` of shape (N, n), all systems.
+    t_span : (float, float)
+        Start and end time ``(t0, t1)``, s, with ``t0 < t1``.
+    y0 : array_like, shape (N, n)
+        Initial state of each system, one row per system.
+    t_eval : array_like, shape (m,), optional
+        Increasing output times within ``t_span`` (default: the accepted steps).
+    rtol, atol, max_step
+        As in :func:`solve_rk45` (``atol`` a number or one value per state, shape (n,)).
+    forcing : callable, optional
+        ``forcing(t, h) -> G``, the time-only part of the right-hand side at the stage times
+        ``t + C[1:] h`` of a step from ``t`` of size ``h`` (``h = 0`` asks for time ``t``
+        alone), shape (s - 1, N, n) or broadcastable to it; ``dY/dt = fun(t, Y) + G``.
+
+    Returns
+    -------
+    Solution
+        ``y`` of shape ``(N, n_times, n)`` (one trajectory per system); ``nfev`` counts the
+        evaluations of ``fun`` (each for all N systems), ``n_accepted`` and ``n_rejected`` the
+        shared steps, ``step_sizes`` the accepted ones.
+    """
+    if not callable(fun) or (forcing is not None and not callable(forcing)):
+        raise ValueError(f"fun (and forcing) must be callables, got {fun!r} and {forcing!r}")
+    t0, t1, _ = _check_problem(fun, t_span, [0.0])
+    y = check.finite_array("y0", y0)
+    if y.ndim != 2 or y.size == 0:
+        raise ValueError(f"y0 must be an (N, n) array, one row per system, got shape {y.shape}")
+    y = y.copy()
+    rtol = check.as_real("rtol", rtol)
+    if rtol < 100.0 * np.finfo(float).eps:
+        raise ValueError(f"rtol must be at least 100 * machine epsilon (2.2e-14), got {rtol!r}")
+    atol = check.finite_array("atol", atol)
+    if atol.shape not in ((), y.shape[1:]) or np.any(atol < 0.0):
+        raise ValueError(
+            f"atol must be a non-negative number or an array of shape {y.shape[1:]}, "
+            f"got {atol!r}"
+        )
+    if max_step != np.inf:
+        max_step = check.positive("max_step", max_step, "s")
+    if t_eval is not None:
+        t_eval = _check_t_eval(t_eval, t0, t1)
+    tableau = DORMAND_PRINCE
+    A, C, E, P = tableau.A, tableau.C, tableau.E, tableau.P
+    calls = 0
+
+    def inputs(t, h):
+        if forcing is None:
+            return np.zeros((C.size - 1, 1, 1))
+        return np.broadcast_to(np.asarray(forcing(t, h), dtype=float), (C.size - 1,) + y.shape)
+
+    def rhs(t, Y, G):
+        nonlocal calls
+        calls += 1
+        value = fun(t, Y)
+        if calls == 1:  # checked once: the shape cannot change from call to call
+            value = np.asarray(value, dtype=float)
+            if value.shape != Y.shape:
+                raise ValueError(
+                    f"fun(t, Y) must return shape {Y.shape} like Y, got {value.shape}"
+                )
+        return value + G
+
+    f = rhs(t0, y, inputs(t0, 0.0)[0])
+    h_abs = _batch_initial_step(
+        lambda t, Y: rhs(t, Y, inputs(t, 0.0)[0]),
+        t0, y, f, t1, tableau.error_order, rtol, atol, max_step,
+    )
+    t = t0
+    out_t: list = [] if t_eval is not None else [np.array([t0])]
+    out_y: list = [] if t_eval is not None else [y[None]]
+    next_eval = 0
+    steps: list[float] = []
+    n_rejected = 0
+    K = np.empty((tableau.stages,) + y.shape)
+    while t < t1:
+        min_step = 10.0 * abs(np.nextafter(t, np.inf) - t)
+        h_abs = min(max(h_abs, min_step), max_step)
+        rejected = False
+        while True:
+            if h_abs < min_step:
+                raise IntegrationError(
+                    f"step size {h_abs:.3g} s fell below round-off level at t = {t!r} s"
+                )
+            t_new = min(t + h_abs, t1)
+            h = t_new - t
+            y_new = _batch_step(rhs, t, y, f, h, A, C, inputs(t, h), K)
+            error = h * (E @ K.reshape(K.shape[0], -1)).reshape(y.shape)
+            norms = _batch_norms(error, y, y_new, rtol, atol)
+            norm = float(norms.max())
+            if norm <= 1.0:
+                factor = step_factor(norm, tableau.error_order)
+                h_abs = h * (min(1.0, factor) if rejected else factor)
+                break
+            h_abs = h * step_factor(norm, tableau.error_order)
+            rejected = True
+            n_rejected += 1
+        if t_eval is None:
+            out_t.append(np.array([t_new]))
+            out_y.append(y_new[None])
+        else:
+            stop = int(np.searchsorted(t_eval, t_new, side="right"))
+            if stop > next_eval:
+                here = t_eval[next_eval:stop]
+                powers = ((here - t) / h)[:, None] ** np.arange(1, P.shape[1] + 1)
+                Q = P.T @ K.reshape(K.shape[0], -1)  # (q, N n): the dense-output polynomials
+                out_t.append(here)
+                out_y.append(y + h * (powers @ Q).reshape((here.size,) + y.shape))
+                next_eval = stop
+        steps.append(h)
+        t, y, f = t_new, y_new, K[-1].copy()
+
+    times = np.concatenate(out_t) if out_t else np.empty(0)
+    states = np.concatenate(out_y) if out_y else np.empty((0,) + y.shape)
+    return _frozen_solution(times, np.swapaxes(states, 0, 1), calls, len(steps), n_rejected,
+                            steps, "rk45")
+
+
+def _batch_step(rhs, t, y, f, h, A, C, G, K):
+    """One Dormand-Prince step of a batch; stages into ``K`` (s, N, n); returns ``y_new``.
+
+    ``G[i - 1]`` is the forcing at ``t + C[i] h``, the time of stage ``i``.
+    """
+    K[0] = f
+    flat = K.reshape(K.shape[0], -1)
+    for i in range(1, K.shape[0]):
+        y_stage = y + h * (A[i, :i] @ flat[:i]).reshape(y.shape)
+        K[i] = rhs(t + C[i] * h, y_stage, G[i - 1])
+    return y_stage  # FSAL: the last stage is evaluated at the new solution

@@ -11,7 +11,8 @@ Methods
 -------
 ``"rk45"``
     The package's own adaptive Dormand-Prince integrator (:func:`suspension.integrate.solve_rk45`)
-    with ``rtol`` and ``atol``, output at the sample times by its dense output.
+    with ``rtol`` and ``atol``, output at the sample times by its dense output. A batch of
+    designs is integrated together, with a shared step (:func:`solve_rk45_batch`).
 ``"scipy"``
     ``scipy.integrate.solve_ivp(method="RK45")`` with the same tolerances, for comparison.
 ``"exact"``
@@ -46,7 +47,7 @@ import scipy.linalg
 from suspension import _validation as check
 from suspension.comfort import wk_filter
 from suspension.half_car import HalfCar, check_designs
-from suspension.integrate import solve_rk45
+from suspension.integrate import DORMAND_PRINCE, solve_rk45, solve_rk45_batch
 from suspension.linear import second_order_to_state_space
 from suspension.quarter_car import QuarterCar
 
@@ -162,6 +163,13 @@ def _models(car, designs):
     return A, B, C_out, D_out, system.states, system.outputs
 
 
+def _tyre_delays(car, velocity):
+    """How long after the front tyre each tyre meets a point of the road, s."""
+    if isinstance(car, QuarterCar):
+        return (0.0,)
+    return (0.0, (car.a + car.b) / velocity)
+
+
 def _road_function(car, road, velocity):
     """``q(t)``: the road heights under the tyres at times ``t`` (array), shape (len(t), m)."""
     if not hasattr(road, "at_time"):
@@ -171,7 +179,7 @@ def _road_function(car, road, velocity):
         )
     if isinstance(car, QuarterCar):
         return lambda t: np.asarray(road.at_time(t, velocity), dtype=float).reshape(-1, 1)
-    delay = (car.a + car.b) / velocity
+    delay = _tyre_delays(car, velocity)[1]
 
     def heights(t):
         t = np.asarray(t, dtype=float)
@@ -233,6 +241,93 @@ def _exact_states(A, B, q, dt):
         x += drive[:, k : k + 1]
         states[:, k + 1] = x[:, 0]
     return states
+
+
+def _batch_rk45_states(A, B, road_forcing, t, rtol, atol, max_step=np.inf):
+    """States of every design by the package's RK45, all designs together (shared steps).
+
+    ``x' = A x + B q(t)``: the road term ``B q`` comes from ``road_forcing`` once per step
+    attempt for all stage times and designs (:func:`suspension.integrate.solve_rk45_batch`).
+    """
+    N, n = A.shape[0], A.shape[1]
+
+    def state_part(time, x):
+        return np.matmul(A, x[:, :, None])[:, :, 0]
+
+    solution = solve_rk45_batch(state_part, (t[0], t[-1]), np.zeros((N, n)), t_eval=t,
+                                rtol=rtol, atol=atol, max_step=max_step, forcing=road_forcing)
+    cost = {"nfev": solution.nfev * N, "n_accepted": solution.n_accepted * N,
+            "n_rejected": solution.n_rejected * N}
+    return np.array(solution.y), cost
+
+
+class _RoadForcing:
+    """``B q`` at the stage times ``t + c h`` of a step, every design: ``forcing(t, h)``.
+
+    A road made of harmonics (``wavenumbers``, ``amplitudes``, ``phases``; a RandomRoad's
+    ``harmonics``) is summed by angle addition: with ``alpha_i = omega_i t + phi_i`` (per tyre,
+    ``omega_i = 2 pi n_i v``, the rear phase shifted by ``omega_i`` times its delay)::
+
+        sum_i A_i cos(alpha_i + omega_i c h)
+            = cos(omega c h) @ (A cos alpha) - sin(omega c h) @ (A sin alpha),
+
+    so only the small angles ``omega c h`` are evaluated each step (the cosine of a small angle
+    is several times cheaper than that of ``alpha``, which reaches thousands of radians), and
+    ``A cos alpha``, ``A sin alpha`` move to the next step by the same rotation, recomputed
+    directly every ``RESYNC`` steps so that rounding cannot accumulate. It agrees with
+    ``road.at_time`` to about 1e-15 m. Any other road is evaluated by ``heights(times)``.
+    """
+
+    RESYNC = 128
+
+    def __init__(self, road, velocity, delays, heights, B, nodes):
+        self.shape = (len(nodes),) + B.shape[:2]
+        self.B_rows = np.ascontiguousarray(np.transpose(B, (2, 0, 1))).reshape(B.shape[2], -1)
+        self.nodes, self.index = np.unique(np.asarray(nodes, dtype=float), return_inverse=True)
+        self.heights = heights
+        harmonics = getattr(road, "harmonics", road)
+        self.harmonic = all(hasattr(harmonics, name)
+                            for name in ("wavenumbers", "amplitudes", "phases"))
+        if self.harmonic:
+            self.omega = 2.0 * np.pi * np.asarray(harmonics.wavenumbers, dtype=float) * velocity
+            self.phase = (np.asarray(harmonics.phases, dtype=float)[None, :]
+                          - np.multiply.outer(np.asarray(delays, dtype=float), self.omega))
+            self.amplitude = np.asarray(harmonics.amplitudes, dtype=float)
+        self.t = None
+        self.last_h = None
+
+    def _anchor(self, t):
+        alpha = self.omega * t + self.phase  # (tyres, harmonics)
+        self.cos_alpha = self.amplitude * np.cos(alpha)
+        self.sin_alpha = self.amplitude * np.sin(alpha)
+        self.t, self.advances = t, 0
+
+    def __call__(self, t, h):
+        if not self.harmonic:
+            return self._times_B(self.heights(t + self.nodes * h))
+        if t != self.t:
+            advanced = (self.last_h is not None and self.advances < self.RESYNC
+                        and abs(t - self.t - self.last_h) <= 1e-12 * max(1.0, abs(t)))
+            if advanced:  # rotate alpha by omega * (the step just taken)
+                c, s = self.last_cos[-1], self.last_sin[-1]
+                self.cos_alpha, self.sin_alpha = (self.cos_alpha * c - self.sin_alpha * s,
+                                                  self.sin_alpha * c + self.cos_alpha * s)
+                self.t, self.advances = t, self.advances + 1
+            else:
+                self._anchor(t)
+        self.last_h = h
+        self.last_cos, self.last_sin = self._rotations(h)
+        q = self.last_cos @ self.cos_alpha.T - self.last_sin @ self.sin_alpha.T  # (times, tyres)
+        return self._times_B(q)
+
+    def _rotations(self, h):
+        """``cos`` and ``sin`` of ``omega c h`` for the distinct nodes ``c``, (nodes, harmonics)."""
+        beta = np.multiply.outer(self.nodes * h, self.omega)
+        return np.cos(beta), np.sin(beta)
+
+    def _times_B(self, q):
+        """``B q`` for every design at every stage: (stages, N, n) from heights (times, m)."""
+        return (q[self.index] @ self.B_rows).reshape(self.shape)
 
 
 def _integrate_states(method, A, B, heights, t, rtol, atol, max_step=np.inf):
@@ -305,8 +400,13 @@ def simulate(
         rad, m/s, rad/s); ignored by ``"exact"``.
     designs : array_like, shape (N, 4), optional
         ``(k3, k4, c1, c2)`` rows (N/m, N/m, N s/m, N s/m) replacing those parameters of a
-        HalfCar. ``"exact"`` runs them all together (vectorized recursion); ``"rk45"`` and
-        ``"scipy"`` run them one after another.
+        HalfCar. ``"exact"`` runs them all together (vectorized recursion); ``"rk45"`` too,
+        with one step size shared by all designs and controlled by the worst of them
+        (:func:`suspension.integrate.solve_rk45_batch`): every output then lies within
+        ``1e-4`` of its peak, and every RMS within ``1e-5`` (relative), of the design's own
+        integration at the default tolerances (tested against ``"scipy"``). ``"scipy"`` runs
+        the designs one after another. Without ``designs`` ``"rk45"`` is the one-design
+        :func:`suspension.integrate.solve_rk45`.
     max_step : float
         Largest step of the adaptive methods, s (default unlimited); ignored by ``"exact"``.
         Set it below the duration of an isolated event, such as a single bump met after a flat
@@ -347,6 +447,10 @@ def simulate(
     if method == "exact":
         states = _exact_states(A, B, q, dt)
         cost = {"steps": (t.size - 1) * A.shape[0]}
+    elif method == "rk45" and designs is not None:
+        forcing = _RoadForcing(road, velocity, _tyre_delays(car, velocity), heights, B,
+                               DORMAND_PRINCE.C[1:])
+        states, cost = _batch_rk45_states(A, B, forcing, t, rtol, atol, max_step)
     else:
         states, cost = _integrate_states(method, A, B, heights, t, rtol, atol, max_step)
 
