@@ -134,14 +134,27 @@ def sort_only(name: str, pop_size: int) -> str:
             f"{times['pymoo'] * 1e3:9.2f}   {'yes' if same else 'NO'}")
 
 
+def peak_resident_bytes() -> int:
+    """Peak resident memory of this process (VmHWM; ``ru_maxrss`` survives ``exec`` on Linux
+    and would report the parent's peak)."""
+    try:
+        with open("/proc/self/status") as status:
+            for line in status:
+                if line.startswith("VmHWM:"):
+                    return int(line.split()[1]) * 1024
+    except OSError:
+        pass
+    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024
+
+
 def large_population_child(name: str) -> None:
     """Run in a fresh process: 10 generations at N = 40 000; print peak RSS and seconds as JSON."""
     problem, ref = PROBLEMS[name]
-    before = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024
+    before = peak_resident_bytes()
     start = time.perf_counter()
     result = nsga2(problem, problem.bounds, LARGE_POPULATION, 10, 0)
     seconds = time.perf_counter() - start
-    peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024  # Linux: kilobytes
+    peak = peak_resident_bytes()
     print(json.dumps(dict(peak=peak, before=before, seconds=seconds,
                           front=int(result.F.shape[0]), hv=hypervolume(result.F, ref))))
 
