@@ -9,7 +9,9 @@ functions on numpy arrays so that each step can be shown, tested and replaced on
    :func:`constraint_domination_matrix` -- Deb's constraint-domination (feasible first, then the
    smaller total violation, then Pareto dominance).
 2. :func:`fast_non_dominated_sort` -- the fronts ``F1, F2, ...`` with Deb's counters ``n_i``
-   (how many designs dominate ``i``) and sets ``S_i`` (the designs ``i`` dominates).
+   (how many designs dominate ``i``) and sets ``S_i`` (the designs ``i`` dominates): the
+   teaching version, O(N^2) time and memory. :func:`non_dominated_rank` gives the same ranks in
+   O(N log N) (2 and 3 objectives) and O(N) memory; :func:`nsga2` uses it.
 3. :func:`crowding_distance` -- how isolated each design is on its front.
 4. :func:`binary_tournament` -- choose parents by (rank, crowding distance).
 5. Crossover -- :func:`cross_one_point` (the operator of Florea & Cofaru 2017) or
@@ -323,7 +325,8 @@ def fast_non_dominated_sort(
 
     Here the sets are the rows of the domination matrix ``D`` (:func:`domination_matrix`):
     ``n = D.sum(axis=0)``, and removing a front subtracts the column sums of its rows. The work
-    is O(n_obj N^2), done by numpy a front at a time.
+    is O(n_obj N^2), done by numpy a front at a time, and ``D`` takes N^2 bytes: for large N
+    use :func:`non_dominated_rank`, which gives the same ranks.
 
     Parameters
     ----------
@@ -1221,6 +1224,9 @@ def elitist_survival(
     first, while they fit; the first front that does not fit is cut, keeping its designs of
     largest crowding distance (ties by position, so the parents, listed first, win). The
     crowding distance is computed within each front of the merged population (Deb 2002).
+    This is the teaching version (the paper's sort, one front after another); :func:`nsga2`
+    gets exactly the same survivors, order, ranks and distances from ranks and all fronts at
+    once (``_survive_ranked``).
 
     Parameters
     ----------
