@@ -30,6 +30,7 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import resource
 import subprocess
 import sys
 import tempfile
@@ -53,11 +54,14 @@ def run_cli(generations: int, folder: str) -> tuple[float, dict]:
     command = [sys.executable, "-m", "suspension", "optimize", "--method", "rk45",
                "--pop-size", "100", "--generations", str(generations), "--no-progress",
                "--output", output]
+    cpu_before = resource.getrusage(resource.RUSAGE_CHILDREN)
     start = time.perf_counter()
     subprocess.run(command, check=True, capture_output=True, text=True)
     seconds = time.perf_counter() - start
+    cpu_after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    cpu = (cpu_after.ru_utime - cpu_before.ru_utime) + (cpu_after.ru_stime - cpu_before.ru_stime)
     with open(os.path.join(folder, "results.json")) as handle:
-        return seconds, json.load(handle)
+        return seconds, cpu, json.load(handle)
 
 
 def check_front(record: dict, n_check: int) -> tuple[float, int]:
@@ -112,10 +116,11 @@ def main(argv: list[str] | None = None) -> int:
 
     print(f"load average before: {os.getloadavg()[0]:.1f} on {os.cpu_count()} CPUs")
     with tempfile.TemporaryDirectory() as folder:
-        seconds, record = run_cli(args.generations, folder)
+        seconds, cpu, record = run_cli(args.generations, folder)
     n_designs = 100 * args.generations
     print(f"suspension optimize --method rk45 --pop-size 100 --generations {args.generations}: "
-          f"{seconds:.1f} s for {n_designs} designs ({seconds / n_designs * 1e3:.2f} ms a design)")
+          f"{seconds:.1f} s wall, {cpu:.1f} s CPU, for {n_designs} designs "
+          f"({seconds / n_designs * 1e3:.2f} ms a design)")
     difference, n_checked = check_front(record, args.check)
     print(f"final front, {n_checked} designs re-evaluated one by one by solve_ivp (RK45, same "
           f"tolerances): largest relative difference of the objectives {difference:.1e} "

@@ -355,9 +355,10 @@ def test_batch_of_one_takes_the_steps_of_solve_rk45():
     single = solve_rk45(forced_oscillator, (0.0, 5.0), [1.0, 0.0], t_eval=t_eval)
     batch = solve_rk45_batch(lambda t, Y: forced_oscillator(t, Y[0])[None], (0.0, 5.0),
                              [[1.0, 0.0]], t_eval=t_eval)
+    # the same steps and solution, up to rounding (the stage sums are formed in another order)
     assert (batch.n_accepted, batch.n_rejected) == (single.n_accepted, single.n_rejected)
-    np.testing.assert_allclose(batch.step_sizes, single.step_sizes, rtol=1e-12)
-    np.testing.assert_allclose(batch.y[0], single.y, rtol=0, atol=1e-12)
+    np.testing.assert_allclose(batch.step_sizes, single.step_sizes, rtol=1e-8)
+    np.testing.assert_allclose(batch.y[0], single.y, rtol=0, atol=1e-10)
     assert batch.nfev == single.nfev
 
 

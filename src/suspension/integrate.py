@@ -719,7 +719,7 @@ def solve_rk45_batch(
     def inputs(t, h):
         if forcing is None:
             return np.zeros((C.size - 1, 1, 1))
-        return np.broadcast_to(np.asarray(forcing(t, h), dtype=float), (C.size - 1,) + y.shape)
+        return forcing(t, h)  # broadcast when added to the stages
 
     def rhs(t, Y, G):
         nonlocal calls
@@ -733,7 +733,15 @@ def solve_rk45_batch(
                 )
         return value + G
 
-    f = rhs(t0, y, inputs(t0, 0.0)[0])
+    first_inputs = np.asarray(inputs(t0, 0.0), dtype=float)
+    try:
+        np.broadcast_shapes(first_inputs.shape, (C.size - 1,) + y.shape)
+    except ValueError:
+        raise ValueError(
+            f"forcing(t, h) must return shape {(C.size - 1,) + y.shape} (stages, N, n) or one "
+            f"broadcastable to it, got {first_inputs.shape}"
+        ) from None
+    f = rhs(t0, y, first_inputs[0])
     h_abs = _batch_initial_step(
         lambda t, Y: rhs(t, Y, inputs(t, 0.0)[0]),
         t0, y, f, t1, tableau.error_order, rtol, atol, max_step,
@@ -744,9 +752,10 @@ def solve_rk45_batch(
     next_eval = 0
     steps: list[float] = []
     n_rejected = 0
-    K = np.empty((tableau.stages,) + y.shape)
+    K = np.zeros((tableau.stages,) + y.shape)  # zeros: stages not yet computed count 0
+    flat_K = K.reshape(K.shape[0], -1)  # a view: the stages as rows
     while t < t1:
-        min_step = 10.0 * abs(np.nextafter(t, np.inf) - t)
+        min_step = 10.0 * abs(math.nextafter(t, math.inf) - t)
         h_abs = min(max(h_abs, min_step), max_step)
         rejected = False
         while True:
@@ -756,8 +765,9 @@ def solve_rk45_batch(
                 )
             t_new = min(t + h_abs, t1)
             h = t_new - t
-            y_new = _batch_step(rhs, t, y, f, h, A, C, inputs(t, h), K)
-            error = h * (E @ K.reshape(K.shape[0], -1)).reshape(y.shape)
+            y_new = _batch_step(fun, t, y, f, h, h * A, C, inputs(t, h), K, flat_K)
+            calls += K.shape[0] - 1
+            error = h * (E @ flat_K).reshape(y.shape)
             norms = _batch_norms(error, y, y_new, rtol, atol)
             norm = float(norms.max())
             if norm <= 1.0:
@@ -775,7 +785,7 @@ def solve_rk45_batch(
             if stop > next_eval:
                 here = t_eval[next_eval:stop]
                 powers = ((here - t) / h)[:, None] ** np.arange(1, P.shape[1] + 1)
-                Q = P.T @ K.reshape(K.shape[0], -1)  # (q, N n): the dense-output polynomials
+                Q = P.T @ flat_K  # (q, N n): the dense-output polynomials
                 out_t.append(here)
                 out_y.append(y + h * (powers @ Q).reshape((here.size,) + y.shape))
                 next_eval = stop
@@ -788,14 +798,17 @@ def solve_rk45_batch(
                             steps, "rk45")
 
 
-def _batch_step(rhs, t, y, f, h, A, C, G, K):
+def _batch_step(fun, t, y, f, h, hA, C, G, K, flat_K):
     """One Dormand-Prince step of a batch; stages into ``K`` (s, N, n); returns ``y_new``.
 
-    ``G[i - 1]`` is the forcing at ``t + C[i] h``, the time of stage ``i``.
+    ``hA`` is the step times the tableau's ``A``; ``G[i - 1]`` the forcing at ``t + C[i] h``,
+    the time of stage ``i``; ``flat_K`` is ``K`` seen as (s, N n). Row ``i`` of ``A`` is zero
+    from column ``i`` on, so the whole of ``K`` (old stages included, all finite) can be used.
     """
     K[0] = f
-    flat = K.reshape(K.shape[0], -1)
+    flat_y = y.reshape(-1)
     for i in range(1, K.shape[0]):
-        y_stage = y + h * (A[i, :i] @ flat[:i]).reshape(y.shape)
-        K[i] = rhs(t + C[i] * h, y_stage, G[i - 1])
+        y_stage = (flat_y + hA[i] @ flat_K).reshape(y.shape)
+        K[i] = fun(t + C[i] * h, y_stage)
+        K[i] += G[i - 1]
     return y_stage  # FSAL: the last stage is evaluated at the new solution
