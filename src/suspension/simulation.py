@@ -266,16 +266,16 @@ class _RoadForcing:
 
     A road made of harmonics (``wavenumbers``, ``amplitudes``, ``phases``; a RandomRoad's
     ``harmonics``) is summed by angle addition: with ``alpha_i = omega_i t + phi_i`` (per tyre,
-    ``omega_i = 2 pi n_i v``, the rear phase shifted by ``omega_i`` times its delay)::
+    ``omega_i = 2 pi n_i v``, the rear phase shifted by ``omega_i`` times its delay) and the
+    phasors ``z_i = A_i exp(j alpha_i)``,
 
-        sum_i A_i cos(alpha_i + omega_i c h)
-            = cos(omega c h) @ (A cos alpha) - sin(omega c h) @ (A sin alpha),
+        sum_i A_i cos(alpha_i + omega_i c h) = Re(exp(j omega c h) @ z),
 
-    so only the small angles ``omega c h`` are evaluated each step (the cosine of a small angle
-    is several times cheaper than that of ``alpha``, which reaches thousands of radians), and
-    ``A cos alpha``, ``A sin alpha`` move to the next step by the same rotation, recomputed
-    directly every ``RESYNC`` steps so that rounding cannot accumulate. It agrees with
-    ``road.at_time`` to about 1e-15 m. Any other road is evaluated by ``heights(times)``.
+    so only the small angles ``omega c h`` are evaluated each step (a sine or cosine of a small
+    angle is several times cheaper than of ``alpha``, which reaches thousands of radians), and
+    ``z`` moves on to the next step by the same rotation, recomputed directly every ``RESYNC``
+    steps so that rounding cannot accumulate. It agrees with ``road.at_time`` to about 1e-15 m.
+    Any other road is evaluated by ``heights(times)``.
     """
 
     RESYNC = 128
@@ -293,13 +293,13 @@ class _RoadForcing:
             self.phase = (np.asarray(harmonics.phases, dtype=float)[None, :]
                           - np.multiply.outer(np.asarray(delays, dtype=float), self.omega))
             self.amplitude = np.asarray(harmonics.amplitudes, dtype=float)
+            self.j_omega = 1j * self.omega
         self.t = None
         self.last_h = None
 
     def _anchor(self, t):
         alpha = self.omega * t + self.phase  # (tyres, harmonics)
-        self.cos_alpha = self.amplitude * np.cos(alpha)
-        self.sin_alpha = self.amplitude * np.sin(alpha)
+        self.phasors = (self.amplitude * np.cos(alpha) + 1j * (self.amplitude * np.sin(alpha))).T
         self.t, self.advances = t, 0
 
     def __call__(self, t, h):
@@ -308,22 +308,14 @@ class _RoadForcing:
         if t != self.t:
             advanced = (self.last_h is not None and self.advances < self.RESYNC
                         and abs(t - self.t - self.last_h) <= 1e-12 * max(1.0, abs(t)))
-            if advanced:  # rotate alpha by omega * (the step just taken)
-                c, s = self.last_cos[-1], self.last_sin[-1]
-                self.cos_alpha, self.sin_alpha = (self.cos_alpha * c - self.sin_alpha * s,
-                                                  self.sin_alpha * c + self.cos_alpha * s)
+            if advanced:  # rotate by omega * (the step just taken): the node c = 1
+                self.phasors = self.phasors * self.last_rotations[-1][:, None]
                 self.t, self.advances = t, self.advances + 1
             else:
                 self._anchor(t)
         self.last_h = h
-        self.last_cos, self.last_sin = self._rotations(h)
-        q = self.last_cos @ self.cos_alpha.T - self.last_sin @ self.sin_alpha.T  # (times, tyres)
-        return self._times_B(q)
-
-    def _rotations(self, h):
-        """``cos`` and ``sin`` of ``omega c h`` for the distinct nodes ``c``, (nodes, harmonics)."""
-        beta = np.multiply.outer(self.nodes * h, self.omega)
-        return np.cos(beta), np.sin(beta)
+        self.last_rotations = np.exp(np.multiply.outer(self.nodes * h, self.j_omega))
+        return self._times_B((self.last_rotations @ self.phasors).real)  # heights (times, tyres)
 
     def _times_B(self, q):
         """``B q`` for every design at every stage: (stages, N, n) from heights (times, m)."""
