@@ -284,6 +284,9 @@ class _RoadForcing:
         self.shape = (len(nodes),) + B.shape[:2]
         self.B_rows = np.ascontiguousarray(np.transpose(B, (2, 0, 1))).reshape(B.shape[2], -1)
         self.nodes, self.index = np.unique(np.asarray(nodes, dtype=float), return_inverse=True)
+        dopri = np.array([0.2, 0.3, 0.8, 8.0 / 9.0, 1.0])
+        self.dopri_nodes = self.nodes.shape == dopri.shape and bool(
+            np.all(np.abs(self.nodes - dopri) <= 1e-15))
         self.heights = heights
         harmonics = getattr(road, "harmonics", road)
         self.harmonic = all(hasattr(harmonics, name)
@@ -314,8 +317,27 @@ class _RoadForcing:
             else:
                 self._anchor(t)
         self.last_h = h
-        self.last_rotations = np.exp(np.multiply.outer(self.nodes * h, self.j_omega))
+        self.last_rotations = self._rotations(h)
         return self._times_B((self.last_rotations @ self.phasors).real)  # heights (times, tyres)
+
+    def _rotations(self, h):
+        """``exp(j omega c h)`` for the distinct nodes ``c``, shape (nodes, harmonics).
+
+        For Dormand-Prince's nodes 1/5, 3/10, 4/5, 8/9, 1 from two exponentials only,
+        ``exp(j omega h / 10)`` and ``exp(-j omega h / 9)``, by products (three times faster,
+        equal to about 1e-15).
+        """
+        if not self.dopri_nodes:
+            return np.exp(np.multiply.outer(self.nodes * h, self.j_omega))
+        tenth = np.exp((0.1 * h) * self.j_omega)
+        out = np.empty((5, tenth.size), dtype=complex)
+        np.multiply(tenth, tenth, out=out[0])  # c = 2/10
+        np.multiply(out[0], tenth, out=out[1])  # 3/10
+        np.multiply(out[0], out[0], out=out[2])
+        out[2] *= out[2]  # 8/10
+        np.multiply(out[2], out[0], out=out[4])  # 10/10
+        np.multiply(out[4], np.exp((-h / 9.0) * self.j_omega), out=out[3])  # 1 - 1/9
+        return out
 
     def _times_B(self, q):
         """``B q`` for every design at every stage: (stages, N, n) from heights (times, m)."""
