@@ -250,9 +250,10 @@ def _batch_rk45_states(A, B, road_forcing, t, rtol, atol, max_step=np.inf):
     attempt for all stage times and designs (:func:`suspension.integrate.solve_rk45_batch`).
     """
     N, n = A.shape[0], A.shape[1]
+    A_T = np.ascontiguousarray(np.swapaxes(A, 1, 2))  # row-vector form: x A^T
 
     def state_part(time, x):
-        return np.matmul(A, x[:, :, None])[:, :, 0]
+        return np.matmul(x[:, None, :], A_T)[:, 0]
 
     solution = solve_rk45_batch(state_part, (t[0], t[-1]), np.zeros((N, n)), t_eval=t,
                                 rtol=rtol, atol=atol, max_step=max_step, forcing=road_forcing)
