@@ -61,6 +61,8 @@ bench: $(STAMP)
 	-$(BIN)/python bench/evaluate.py
 	-$(BIN)/python bench/nsga2_vs_pymoo.py
 	-$(BIN)/python bench/optimize.py
+	-$(BIN)/python bench/nsga2_scale.py
+	-$(BIN)/python bench/rk45_paper_scale.py
 
 clean:
 	rm -rf _build

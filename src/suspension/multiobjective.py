@@ -443,7 +443,8 @@ def _pareto_rank(F: np.ndarray) -> np.ndarray:
     ordered = F[order]
     new = np.ones(n, dtype=bool)
     new[1:] = np.any(ordered[1:] != ordered[:-1], axis=1)
-    distinct = ordered[new]
+    repeats = not new.all()
+    distinct = ordered[new] if repeats else ordered
     if n_obj == 1:
         distinct_rank = np.arange(distinct.shape[0])
     elif n_obj == 2:
@@ -452,7 +453,8 @@ def _pareto_rank(F: np.ndarray) -> np.ndarray:
         distinct_rank = _rank_sorted_3d(distinct[:, 1].tolist(), distinct[:, 2].tolist())
     else:
         distinct_rank = _rank_sorted_blocked(distinct)
-    rank[order] = np.asarray(distinct_rank, dtype=int)[np.cumsum(new) - 1]
+    distinct_rank = np.asarray(distinct_rank, dtype=int)
+    rank[order] = distinct_rank[np.cumsum(new) - 1] if repeats else distinct_rank
     return rank
 
 
