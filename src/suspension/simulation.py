@@ -12,7 +12,8 @@ Methods
 -------
 ``"rk45"``
     The package's own adaptive Dormand-Prince integrator (:func:`suspension.integrate.solve_rk45`)
-    with ``rtol`` and ``atol``, output at the sample times by its dense output.
+    with ``rtol`` and ``atol``, output at the sample times by its dense output. A batch of
+    designs is integrated together, with a shared step (:func:`solve_rk45_batch`).
 ``"scipy"``
     ``scipy.integrate.solve_ivp(method="RK45")`` with the same tolerances, for comparison.
 ``"exact"``
@@ -46,7 +47,7 @@ import scipy.linalg
 
 from suspension import _validation as check
 from suspension.comfort import check_weighting, max_dt, wk_filter, wk_outputs
-from suspension.integrate import solve_rk45
+from suspension.integrate import DORMAND_PRINCE, solve_rk45, solve_rk45_batch
 from suspension.vehicle import as_vehicle
 
 __all__ = ["SimulationResult", "simulate", "foh_discretization", "METHODS"]
@@ -207,6 +208,108 @@ def _exact_states(A, B, q, dt):
     return states
 
 
+def _batch_rk45_states(A, B, road_forcing, t, rtol, atol, max_step=np.inf):
+    """States of every design by the package's RK45, all designs together (shared steps).
+
+    ``x' = A x + B q(t)``: the road term ``B q`` comes from ``road_forcing`` once per step
+    attempt for all stage times and designs (:func:`suspension.integrate.solve_rk45_batch`).
+    """
+    N, n = A.shape[0], A.shape[1]
+    A_T = np.ascontiguousarray(np.swapaxes(A, 1, 2))  # row-vector form: x A^T
+
+    def state_part(time, x):
+        return np.matmul(x[:, None, :], A_T)[:, 0]
+
+    solution = solve_rk45_batch(state_part, (t[0], t[-1]), np.zeros((N, n)), t_eval=t,
+                                rtol=rtol, atol=atol, max_step=max_step, forcing=road_forcing)
+    cost = {"nfev": solution.nfev * N, "n_accepted": solution.n_accepted * N,
+            "n_rejected": solution.n_rejected * N}
+    return np.array(solution.y), cost
+
+
+class _RoadForcing:
+    """``B q`` at the stage times ``t + c h`` of a step, every design: ``forcing(t, h)``.
+
+    A road made of harmonics (``wavenumbers``, ``amplitudes``, ``phases``; a RandomRoad's
+    ``harmonics``) is summed by angle addition: with ``alpha_i = omega_i t + phi_i`` (per tyre,
+    ``omega_i = 2 pi n_i v``, the rear phase shifted by ``omega_i`` times its delay) and the
+    phasors ``z_i = A_i exp(j alpha_i)``,
+
+        sum_i A_i cos(alpha_i + omega_i c h) = Re(exp(j omega c h) @ z),
+
+    so only the small angles ``omega c h`` are evaluated each step (a sine or cosine of a small
+    angle is several times cheaper than of ``alpha``, which reaches thousands of radians), and
+    ``z`` moves on to the next step by the same rotation, recomputed directly every ``RESYNC``
+    steps so that rounding cannot accumulate. It agrees with ``road.at_time`` to about 1e-15 m.
+    Any other road is evaluated by ``heights(times)``.
+    """
+
+    RESYNC = 128
+
+    def __init__(self, road, velocity, delays, heights, B, nodes):
+        self.shape = (len(nodes),) + B.shape[:2]
+        self.B_rows = np.ascontiguousarray(np.transpose(B, (2, 0, 1))).reshape(B.shape[2], -1)
+        self.nodes, self.index = np.unique(np.asarray(nodes, dtype=float), return_inverse=True)
+        dopri = np.array([0.2, 0.3, 0.8, 8.0 / 9.0, 1.0])
+        self.dopri_nodes = self.nodes.shape == dopri.shape and bool(
+            np.all(np.abs(self.nodes - dopri) <= 1e-15))
+        self.heights = heights
+        harmonics = getattr(road, "harmonics", road)
+        self.harmonic = all(hasattr(harmonics, name)
+                            for name in ("wavenumbers", "amplitudes", "phases"))
+        if self.harmonic:
+            self.omega = 2.0 * np.pi * np.asarray(harmonics.wavenumbers, dtype=float) * velocity
+            self.phase = (np.asarray(harmonics.phases, dtype=float)[None, :]
+                          - np.multiply.outer(np.asarray(delays, dtype=float), self.omega))
+            self.amplitude = np.asarray(harmonics.amplitudes, dtype=float)
+            self.j_omega = 1j * self.omega
+        self.t = None
+        self.last_h = None
+
+    def _anchor(self, t):
+        alpha = self.omega * t + self.phase  # (tyres, harmonics)
+        self.phasors = (self.amplitude * np.cos(alpha) + 1j * (self.amplitude * np.sin(alpha))).T
+        self.t, self.advances = t, 0
+
+    def __call__(self, t, h):
+        if not self.harmonic:
+            return self._times_B(self.heights(t + self.nodes * h))
+        if t != self.t:
+            advanced = (self.last_h is not None and self.advances < self.RESYNC
+                        and abs(t - self.t - self.last_h) <= 1e-12 * max(1.0, abs(t)))
+            if advanced:  # rotate by omega * (the step just taken): the node c = 1
+                self.phasors = self.phasors * self.last_rotations[-1][:, None]
+                self.t, self.advances = t, self.advances + 1
+            else:
+                self._anchor(t)
+        self.last_h = h
+        self.last_rotations = self._rotations(h)
+        return self._times_B((self.last_rotations @ self.phasors).real)  # heights (times, tyres)
+
+    def _rotations(self, h):
+        """``exp(j omega c h)`` for the distinct nodes ``c``, shape (nodes, harmonics).
+
+        For Dormand-Prince's nodes 1/5, 3/10, 4/5, 8/9, 1 from two exponentials only,
+        ``exp(j omega h / 10)`` and ``exp(-j omega h / 9)``, by products (three times faster,
+        equal to about 1e-15).
+        """
+        if not self.dopri_nodes:
+            return np.exp(np.multiply.outer(self.nodes * h, self.j_omega))
+        tenth = np.exp((0.1 * h) * self.j_omega)
+        out = np.empty((5, tenth.size), dtype=complex)
+        np.multiply(tenth, tenth, out=out[0])  # c = 2/10
+        np.multiply(out[0], tenth, out=out[1])  # 3/10
+        np.multiply(out[0], out[0], out=out[2])
+        out[2] *= out[2]  # 8/10
+        np.multiply(out[2], out[0], out=out[4])  # 10/10
+        np.multiply(out[4], np.exp((-h / 9.0) * self.j_omega), out=out[3])  # 1 - 1/9
+        return out
+
+    def _times_B(self, q):
+        """``B q`` for every design at every stage: (stages, N, n) from heights (times, m)."""
+        return (q[self.index] @ self.B_rows).reshape(self.shape)
+
+
 def _integrate_states(method, A, B, heights, t, rtol, atol, max_step=np.inf):
     """States of every design by an adaptive integrator, one design after another.
 
@@ -299,7 +402,13 @@ def simulate(
     designs : array_like, shape (N, P), optional
         Rows of ``parameters`` values replacing those of the car (by default ``(k3, k4, c1,
         c2)`` in N/m, N/m, N s/m, N s/m for a half-car). ``"exact"`` runs them all together
-        (vectorized recursion); ``"rk45"`` and ``"scipy"`` run them one after another.
+        (vectorized recursion); ``"rk45"`` too, with one step size shared by all designs and
+        controlled by the worst of them (:func:`suspension.integrate.solve_rk45_batch`): every
+        output then lies within ``1e-4`` of its peak, and every RMS within ``1e-5``
+        (relative), of the design's own integration at the default tolerances (tested against
+        ``"scipy"``). ``"scipy"`` runs the designs one after another, as does ``"rk45"`` for
+        designs whose tyres meet the road at different delays (different wheelbases). Without
+        ``designs`` ``"rk45"`` is the one-design :func:`suspension.integrate.solve_rk45`.
     max_step : float
         Largest step of the adaptive methods, s (default unlimited); ignored by ``"exact"``.
         Set it below the duration of an isolated event, such as a single bump met after a flat
@@ -358,6 +467,9 @@ def simulate(
     if method == "exact":
         states = _exact_states(A, B, q, dt)
         cost = {"steps": (t.size - 1) * A.shape[0]}
+    elif method == "rk45" and vehicle.batched and shared:
+        forcing = _RoadForcing(road, velocity, delays[0], heights[0], B, DORMAND_PRINCE.C[1:])
+        states, cost = _batch_rk45_states(A, B, forcing, t, rtol, atol, max_step)
     else:
         states, cost = _integrate_states(method, A, B, heights, t, rtol, atol, max_step)
 
