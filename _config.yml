@@ -52,6 +52,9 @@ launch_buttons:
   thebe: false
 
 sphinx:
+  local_extensions:
+    # Sphinx 7.4 writes inline scripts registered late twice (see the module's docstring)
+    inline_scripts_once: book/_ext
   extra_extensions:
     - sphinx_exercise
     - sphinxcontrib.bibtex

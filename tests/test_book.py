@@ -33,6 +33,19 @@ def test_built_pages_load_nothing_from_external_hosts(built_book):
         assert not found, f"{page.relative_to(html)} loads {found.group(0)!r}"
 
 
+INLINE_SCRIPT = re.compile(r"<script>(.+?)</script>", re.S)
+
+
+def test_no_inline_script_is_written_twice_in_a_page(built_book):
+    """Sphinx 7.4 repeats inline scripts registered late (book/_ext/inline_scripts_once.py);
+    a repeated ``const`` is a page error."""
+    _, html = built_book
+    for page in sorted(html.rglob("*.html")):
+        scripts = INLINE_SCRIPT.findall(page.read_text(encoding="utf-8"))
+        repeated = {s[:80] for s in scripts if scripts.count(s) > 1}
+        assert not repeated, f"{page.relative_to(html)} repeats {sorted(repeated)}"
+
+
 def test_exercise_pages_are_not_executed_and_solutions_are(built_book):
     _, html = built_book
     exercise = (html / "exercises" / "01_quarter_car.html").read_text(encoding="utf-8")
@@ -83,6 +96,7 @@ def test_chapter_renders_offline_in_headless_chromium(built_book, chapter):
         page.on("requestfailed", lambda request: failed.append(request.url))
         page.on("console", lambda message: errors.append(message.text)
                 if message.type == "error" else None)
+        page.on("pageerror", lambda error: errors.append(f"page error: {error}"))
         page.goto(page_path.as_uri(), wait_until="load")
         page.wait_for_selector("mjx-container", timeout=30_000)
         if has_widgets:
@@ -102,4 +116,4 @@ def test_chapter_renders_offline_in_headless_chromium(built_book, chapter):
     assert not external, f"requests left for other hosts: {external}"
     assert not failed, f"{chapter}: files missing from the book: {failed}"
     errors = [text for text in errors if not text.startswith(BENIGN_CONSOLE)]
-    assert not errors, f"{chapter}: console errors {errors}"
+    assert not errors, f"{chapter}: console or page errors {errors}"

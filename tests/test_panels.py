@@ -442,11 +442,6 @@ def book_html(request):
     return html
 
 
-# The theme's sphinx-thebe script is included twice by every page of the book (also without any
-# panel): a page error of the theme, not of the panels.
-BENIGN_PAGE_ERRORS = ("Identifier 'THEBE_JS_URL' has already been declared",)
-
-
 @pytest.mark.parametrize("chapter", sorted(PANEL_CHECKS))
 def test_every_control_of_every_panel_updates_the_panel(book_html, browser, chapter):
     html = book_html
@@ -485,7 +480,7 @@ def test_every_control_of_every_panel_updates_the_panel(book_html, browser, chap
     assert not external, f"requests left for other hosts: {external}"
     assert not failed, f"{chapter}: files missing from the book: {failed}"
     errors = [text for text in errors
-              if not text.startswith(("Got invalid theme mode",) + BENIGN_PAGE_ERRORS)]
+              if not text.startswith("Got invalid theme mode")]
     assert not errors, f"{chapter}: console errors {errors}"
 
 

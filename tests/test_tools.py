@@ -54,3 +54,14 @@ def test_config_without_solutions_hides_folded_answers_and_keeps_the_rest():
     assert reduced["sphinx"]["config"]["hide_solutions"] is True
     assert reduced["sphinx"]["config"]["html_static_path"] == config["sphinx"]["config"]["html_static_path"]
     assert "hide_solutions" not in config["sphinx"]["config"]  # the input is not changed
+
+
+def test_local_extensions_are_found_from_the_moved_configuration(tmp_path):
+    config = yaml.safe_load((ROOT / "_config.yml").read_text())
+    tool = load("toc_without_solutions")
+    moved = tool.rebase_local_extensions(config, ROOT, tmp_path / "_build")
+    for name, path in config["sphinx"]["local_extensions"].items():
+        found = (tmp_path / "_build" / moved["sphinx"]["local_extensions"][name]).resolve()
+        assert found == (ROOT / path).resolve()
+        assert (found / f"{name}.py").is_file()
+    assert moved["sphinx"]["config"] == config["sphinx"]["config"]

@@ -10,6 +10,7 @@ without any solution.
 
 from __future__ import annotations
 
+import os
 import sys
 from pathlib import Path
 
@@ -34,6 +35,22 @@ def config_without_solutions(config: dict) -> dict:
     return result
 
 
+def rebase_local_extensions(config: dict, source: Path, target: Path) -> dict:
+    """The configuration moved from folder ``source`` to ``target``.
+
+    Jupyter Book finds ``sphinx.local_extensions`` relative to the configuration file, so their
+    paths are rewritten relative to ``target``; nothing else in the file is.
+    """
+    sphinx = dict(config.get("sphinx", {}))
+    if not sphinx.get("local_extensions"):
+        return dict(config)
+    sphinx["local_extensions"] = {
+        name: os.path.relpath(Path(source, path).resolve(), Path(target).resolve())
+        for name, path in sphinx["local_extensions"].items()
+    }
+    return dict(config, sphinx=sphinx)
+
+
 def _write(path: Path, data: dict) -> None:
     path.parent.mkdir(parents=True, exist_ok=True)
     path.write_text(yaml.safe_dump(data, sort_keys=False), encoding="utf-8")
@@ -48,4 +65,6 @@ if __name__ == "__main__":
     _write(Path(sys.argv[2]), without_solutions(toc))
     if len(sys.argv) == 5:
         config = yaml.safe_load(Path(sys.argv[3]).read_text(encoding="utf-8"))
-        _write(Path(sys.argv[4]), config_without_solutions(config))
+        reduced = rebase_local_extensions(config_without_solutions(config),
+                                          Path(sys.argv[3]).parent, Path(sys.argv[4]).parent)
+        _write(Path(sys.argv[4]), reduced)
