@@ -32,7 +32,8 @@ ARGS = ["--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
         "--disable-background-networking", "--disable-component-update", "--disable-sync",
         "--allow-file-access-from-files"]
 EXPORTS = ("formMatrices", "frequencyResponse", "parsevalRms", "synthesize", "sampleRms",
-           "naturalFrequencies", "sectionsGain", "computePanel", "comfortBands")
+           "naturalFrequencies", "sectionsGain", "computePanel", "comfortBands", "eigenvalues",
+           "stateMatrix", "dampedModes")
 
 
 def browser_or_skip():
@@ -110,6 +111,56 @@ def test_frequency_response_matches_batched_frequency_response(module_page, desi
     for got, name in zip(result["magnitude"], reference):
         close(got, np.abs(reference[name][0]))
     close(result["modes"], CAR.replace(**named).natural_frequencies())
+
+
+# Designs for the damped modes: the defaults, the book's extremes, and near-critical damping
+# (a mode with zeta within 1e-2 or 1e-3 of 1, beside overdamped modes that give real poles).
+DAMPED_CASES = [
+    (suspension.QuarterCar(), None),
+    (suspension.QuarterCar(cs=200.0, ms=500.0), None),
+    (suspension.QuarterCar(cs=4_904.0), (0.985, 0.995)),
+    (suspension.QuarterCar(cs=4_922.0), (0.998, 0.9995)),
+    (CAR, None),
+    (CAR.replace(k3=40_000.0, k4=9_000.0, c1=5_200.0, c2=300.0), None),
+    (CAR.replace(k3=8_000.0, k4=60_000.0, c1=100.0, c2=6_000.0), None),
+    (CAR.replace(c1=6_000.0, c2=6_000.0), (0.995, 0.999)),
+]
+
+
+@pytest.mark.parametrize("car, near_critical", DAMPED_CASES)
+def test_damped_modes_match_the_package(module_page, car, near_critical):
+    M, C, K, _ = car.matrices()
+    got = run(module_page, """
+        const [M, C, K] = spec;
+        return {A: P.stateMatrix(M, C, K), modes: P.dampedModes(M, C, K)};
+    """, [M.tolist(), C.tolist(), K.tolist()], None)
+    A = car.state_space().A
+    assert np.allclose(got["A"], A, rtol=1e-12, atol=1e-12 * np.abs(A).max())
+    frequencies, ratios = suspension.linear.damped_modes(A)
+    close(got["modes"]["ratios"], car.damping_ratios())
+    close(got["modes"]["ratios"], ratios)
+    close(got["modes"]["frequencies"], frequencies)
+    if near_critical:   # the case is what it says: one mode just below critical damping
+        low, high = near_critical
+        assert np.any((ratios > low) & (ratios < high)), ratios
+        assert np.any(ratios == 1.0), ratios   # and an overdamped mode: two real poles
+
+
+@pytest.mark.parametrize("n", [2, 5, 8, 10])
+def test_eigenvalues_of_general_real_matrices(module_page, n):
+    rng = np.random.default_rng(n)
+    # badly scaled, as a state matrix is (stiffness / mass ~ 1e5 beside the identity's ones)
+    scale = 10.0 ** rng.uniform(-3, 3, n)
+    A = rng.standard_normal((n, n)) * scale[:, None] / scale[None, :]
+    got = run(module_page, "const e = P.eigenvalues(spec); return [Array.from(e.re), "
+                           "Array.from(e.im)];", A.tolist(), None)
+    values = np.array(got[0]) + 1j * np.array(got[1])
+    expected = np.linalg.eigvals(A)
+    size = np.abs(expected).max()
+    # a complex pair is exactly conjugate in both, so sorting by (real, imaginary) pairs them up
+    assert np.allclose(np.sort_complex(values), np.sort_complex(expected), rtol=0,
+                       atol=1e-11 * size)
+    assert np.count_nonzero(values.imag == 0) == np.count_nonzero(expected.imag == 0)
 
 
 def test_complex_response_real_and_imaginary_parts(module_page):
@@ -264,6 +315,13 @@ def check_modes(root, car, digits):
         got, text = shown[f"mode-{i}"]
         assert math.isclose(got, value, rel_tol=RTOL), (i, got, value)
         assert text == f"{value:.{digit}f}", (text, value)
+    ratios = car.damping_ratios()   # computed in the browser from the state matrix
+    assert sorted(k for k in shown if k.startswith("zeta-")) == sorted(
+        f"zeta-{i}" for i in range(ratios.size))
+    for i, value in enumerate(ratios):
+        got, text = shown[f"zeta-{i}"]
+        assert math.isclose(got, value, rel_tol=RTOL), (i, got, value)
+        assert text == f"{value:.2f}", (text, value)
 
 
 def view_results(root):

@@ -6,7 +6,8 @@ matrices and their derivatives in the design parameters
 (:func:`suspension.vehicle.affine_description`), the road's complex harmonics, the ISO 2631-1
 weighting's analog sections, the comfort scale -- and the browser does only generic numerics on
 them: small complex linear solves per frequency, Parseval RMS, harmonic synthesis of steady-state
-time histories and a small symmetric eigenproblem. So the same panel is live in JupyterLab and in
+time histories, and small eigenproblems (the undamped natural frequencies from ``M`` and ``K``,
+the damping ratios from the eigenvalues of the state matrix ``[[0, I], [-M^-1 K, -M^-1 C]]``). So the same panel is live in JupyterLab and in
 the static HTML book (no kernel, no server), and in JupyterLab its values are traits synced to
 Python::
 
@@ -14,7 +15,8 @@ Python::
     panel                      # display it
     panel.design               # {"k3": 18000.0, ...}: the design the sliders show
     panel.design = {**panel.design, "k3": 25_000.0}   # moves the slider and redraws
-    panel.readout              # what the browser computed (natural frequencies, RMS, ...)
+    panel.readout              # what the browser computed (natural frequencies, damping
+                               # ratios, RMS, ...)
     panel.car                  # the car of the chosen design
 """
 

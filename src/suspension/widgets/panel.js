@@ -4,7 +4,9 @@
 // in the design parameters (suspension.vehicle.affine_description), the road's complex
 // harmonics, the weighting filter's analog sections, the comfort scale. This module only forms
 // X(p) = X0 + sum_j (p_j - p0_j) dX_j, solves small complex linear systems per frequency, sums
-// harmonics (Parseval RMS, time histories) and solves a small symmetric eigenproblem. uPlot
+// harmonics (Parseval RMS, time histories) and solves small eigenproblems (symmetric: the
+// undamped natural frequencies; general real, by Hessenberg + shifted QR: the damping ratios
+// from the state matrix). uPlot
 // (vendored, pinned in package-lock.json) is prepended to this file by Python as `uPlot`.
 
 const TWO_PI = 2 * Math.PI;
@@ -309,6 +311,297 @@ export function naturalFrequencies(M, K) {
   return symmetricEigenvalues(A).map((lambda) => Math.sqrt(Math.max(lambda, 0)) / TWO_PI);
 }
 
+/**
+ * Balance the real n x n matrix a (array of rows, in place) by powers of 2 (EISPACK balanc):
+ * a diagonal similarity that makes row and column norms comparable; eigenvalues unchanged.
+ */
+function balance(a) {
+  const n = a.length;
+  const RADIX = 2;
+  let done = false;
+  while (!done) {
+    done = true;
+    for (let i = 0; i < n; i++) {
+      let r = 0;
+      let c = 0;
+      for (let j = 0; j < n; j++) {
+        if (j !== i) {
+          c += Math.abs(a[j][i]);
+          r += Math.abs(a[i][j]);
+        }
+      }
+      if (c !== 0 && r !== 0) {
+        let g = r / RADIX;
+        let f = 1;
+        const s = c + r;
+        while (c < g) {
+          f *= RADIX;
+          c *= RADIX * RADIX;
+        }
+        g = r * RADIX;
+        while (c > g) {
+          f /= RADIX;
+          c /= RADIX * RADIX;
+        }
+        if ((c + r) / f < 0.95 * s) {
+          done = false;
+          for (let j = 0; j < n; j++) a[i][j] /= f;
+          for (let j = 0; j < n; j++) a[j][i] *= f;
+        }
+      }
+    }
+  }
+}
+
+/** Reduce a (array of rows, in place) to upper Hessenberg form by Householder reflections. */
+function hessenberg(a) {
+  const n = a.length;
+  const v = new Float64Array(n);
+  for (let k = 0; k < n - 2; k++) {
+    let scale = 0;
+    for (let i = k + 1; i < n; i++) scale += Math.abs(a[i][k]);
+    if (scale === 0) continue;
+    let h = 0;
+    for (let i = k + 1; i < n; i++) {
+      v[i] = a[i][k] / scale;
+      h += v[i] * v[i];
+    }
+    const g = v[k + 1] > 0 ? -Math.sqrt(h) : Math.sqrt(h);
+    h -= v[k + 1] * g; // v^T v / 2 of v = x - g e1
+    v[k + 1] -= g;
+    // a <- P a P with P = I - v v^T / h
+    for (let j = 0; j < n; j++) {
+      let f = 0;
+      for (let i = k + 1; i < n; i++) f += v[i] * a[i][j];
+      f /= h;
+      for (let i = k + 1; i < n; i++) a[i][j] -= f * v[i];
+    }
+    for (let i = 0; i < n; i++) {
+      let f = 0;
+      for (let j = k + 1; j < n; j++) f += a[i][j] * v[j];
+      f /= h;
+      for (let j = k + 1; j < n; j++) a[i][j] -= f * v[j];
+    }
+    a[k + 1][k] = scale * g;
+    for (let i = k + 2; i < n; i++) a[i][k] = 0;
+  }
+}
+
+/**
+ * Eigenvalues of the upper Hessenberg matrix a (array of rows, destroyed) by the Francis
+ * double-shift QR iteration (EISPACK hqr). Returns {re, im}; a complex pair is stored as
+ * (x + j y, x - j y), a real eigenvalue has im exactly 0.
+ */
+function hessenbergEigenvalues(a) {
+  const n = a.length;
+  const re = new Float64Array(n);
+  const im = new Float64Array(n);
+  let anorm = 0;
+  for (let i = 0; i < n; i++) {
+    for (let j = Math.max(i - 1, 0); j < n; j++) anorm += Math.abs(a[i][j]);
+  }
+  let nn = n - 1;
+  let t = 0;
+  let p = 0;
+  let q = 0;
+  let r = 0;
+  let x;
+  let y;
+  let z;
+  let w;
+  while (nn >= 0) {
+    let its = 0;
+    let l;
+    do {
+      for (l = nn; l >= 1; l--) {
+        const s = Math.abs(a[l - 1][l - 1]) + Math.abs(a[l][l]);
+        if (Math.abs(a[l][l - 1]) <= Number.EPSILON * (s === 0 ? anorm : s)) {
+          a[l][l - 1] = 0;
+          break;
+        }
+      }
+      x = a[nn][nn];
+      if (l === nn) {
+        re[nn] = x + t; // one real root
+        im[nn] = 0;
+        nn -= 1;
+      } else {
+        y = a[nn - 1][nn - 1];
+        w = a[nn][nn - 1] * a[nn - 1][nn];
+        if (l === nn - 1) {
+          // a 2 x 2 block: two roots
+          p = 0.5 * (y - x);
+          q = p * p + w;
+          z = Math.sqrt(Math.abs(q));
+          x += t;
+          if (q >= 0) {
+            z = p + (p >= 0 ? Math.abs(z) : -Math.abs(z));
+            re[nn - 1] = x + z;
+            re[nn] = z !== 0 ? x - w / z : x + z;
+            im[nn - 1] = 0;
+            im[nn] = 0;
+          } else {
+            re[nn - 1] = x + p;
+            re[nn] = x + p;
+            im[nn - 1] = z;
+            im[nn] = -z;
+          }
+          nn -= 2;
+        } else {
+          if (its === 60) throw new Error("eigenvalues: the QR iteration did not converge");
+          if (its === 10 || its === 20) {
+            // an exceptional shift
+            t += x;
+            for (let i = 0; i <= nn; i++) a[i][i] -= x;
+            const s = Math.abs(a[nn][nn - 1]) + Math.abs(a[nn - 1][nn - 2]);
+            x = 0.75 * s;
+            y = x;
+            w = -0.4375 * s * s;
+          }
+          its += 1;
+          let m;
+          for (m = nn - 2; m >= l; m--) {
+            z = a[m][m];
+            r = x - z;
+            const s0 = y - z;
+            p = (r * s0 - w) / a[m + 1][m] + a[m][m + 1];
+            q = a[m + 1][m + 1] - z - r - s0;
+            r = a[m + 2][m + 1];
+            const s = Math.abs(p) + Math.abs(q) + Math.abs(r);
+            p /= s;
+            q /= s;
+            r /= s;
+            if (m === l) break;
+            const u = Math.abs(a[m][m - 1]) * (Math.abs(q) + Math.abs(r));
+            const v = Math.abs(p) * (Math.abs(a[m - 1][m - 1]) + Math.abs(z)
+              + Math.abs(a[m + 1][m + 1]));
+            if (u <= Number.EPSILON * v) break;
+          }
+          for (let i = m + 2; i <= nn; i++) {
+            a[i][i - 2] = 0;
+            if (i !== m + 2) a[i][i - 3] = 0;
+          }
+          for (let k = m; k <= nn - 1; k++) {
+            if (k !== m) {
+              p = a[k][k - 1];
+              q = a[k + 1][k - 1];
+              r = k !== nn - 1 ? a[k + 2][k - 1] : 0;
+              x = Math.abs(p) + Math.abs(q) + Math.abs(r);
+              if (x !== 0) {
+                p /= x;
+                q /= x;
+                r /= x;
+              }
+            }
+            const s = (p >= 0 ? 1 : -1) * Math.sqrt(p * p + q * q + r * r);
+            if (s !== 0) {
+              if (k === m) {
+                if (l !== m) a[k][k - 1] = -a[k][k - 1];
+              } else {
+                a[k][k - 1] = -s * x;
+              }
+              p += s;
+              x = p / s;
+              y = q / s;
+              z = r / s;
+              q /= p;
+              r /= p;
+              for (let j = k; j <= nn; j++) {
+                p = a[k][j] + q * a[k + 1][j];
+                if (k !== nn - 1) {
+                  p += r * a[k + 2][j];
+                  a[k + 2][j] -= p * z;
+                }
+                a[k + 1][j] -= p * y;
+                a[k][j] -= p * x;
+              }
+              const mmin = nn < k + 3 ? nn : k + 3;
+              for (let i = l; i <= mmin; i++) {
+                p = x * a[i][k] + y * a[i][k + 1];
+                if (k !== nn - 1) {
+                  p += z * a[i][k + 2];
+                  a[i][k + 2] -= p * r;
+                }
+                a[i][k + 1] -= p * q;
+                a[i][k] -= p;
+              }
+            }
+          }
+        }
+      }
+    } while (l < nn - 1);
+  }
+  return { re, im };
+}
+
+/**
+ * Eigenvalues of the real n x n matrix A (array of rows; small n): balancing, Householder
+ * reduction to Hessenberg form and the shifted QR iteration. Returns {re, im} (unordered).
+ */
+export function eigenvalues(A) {
+  const a = A.map((row) => Array.from(row));
+  balance(a);
+  hessenberg(a);
+  return hessenbergEigenvalues(a);
+}
+
+/** Solve M X = B for X (M n x n, B n x m; arrays of rows) by Gaussian elimination. */
+function solveReal(M, B) {
+  const n = M.length;
+  const a = M.map((row) => row.slice());
+  const x = B.map((row) => row.slice());
+  for (let k = 0; k < n; k++) {
+    let pivot = k;
+    for (let i = k + 1; i < n; i++) if (Math.abs(a[i][k]) > Math.abs(a[pivot][k])) pivot = i;
+    [a[k], a[pivot]] = [a[pivot], a[k]];
+    [x[k], x[pivot]] = [x[pivot], x[k]];
+    for (let i = k + 1; i < n; i++) {
+      const f = a[i][k] / a[k][k];
+      if (f === 0) continue;
+      for (let j = k; j < n; j++) a[i][j] -= f * a[k][j];
+      for (let j = 0; j < x[i].length; j++) x[i][j] -= f * x[k][j];
+    }
+  }
+  for (let k = n - 1; k >= 0; k--) {
+    for (let j = 0; j < x[k].length; j++) {
+      let s = x[k][j];
+      for (let i = k + 1; i < n; i++) s -= a[k][i] * x[i][j];
+      x[k][j] = s / a[k][k];
+    }
+  }
+  return x;
+}
+
+/** The first-order state matrix A = [[0, I], [-M^-1 K, -M^-1 C]] of M z'' + C z' + K z = 0. */
+export function stateMatrix(M, C, K) {
+  const n = M.length;
+  const stiffness = solveReal(M, K);
+  const damping = solveReal(M, C);
+  return Array.from({ length: 2 * n }, (_, i) =>
+    Array.from({ length: 2 * n }, (_, j) => {
+      if (i < n) return j === n + i ? 1 : 0;
+      return j < n ? -stiffness[i - n][j] : -damping[i - n][j - n];
+    }),
+  );
+}
+
+/**
+ * Damped modes of M z'' + C z' + K z = 0 from the eigenvalues s of its state matrix: each complex
+ * pair is one mode with omega_n = |s| and zeta = -Re s / |s|; each real eigenvalue (an
+ * overdamped mode gives two) counts as its own mode with zeta = 1. Ascending in omega_n.
+ * Returns {frequencies (Hz), ratios}.
+ */
+export function dampedModes(M, C, K) {
+  const { re, im } = eigenvalues(stateMatrix(M, C, K));
+  const poles = [];
+  for (let i = 0; i < re.length; i++) if (im[i] >= 0) poles.push([re[i], im[i]]);
+  const modes = poles.map(([x, y]) => [Math.hypot(x, y), x]).sort((u, v) => u[0] - v[0]);
+  return {
+    frequencies: modes.map(([omega]) => omega / TWO_PI),
+    ratios: modes.map(([omega, x]) => -x / omega),
+  };
+}
+
 /** The bands of a comfort scale [[low, high|null, label], ...] that contain value. */
 export function comfortBands(scale, value) {
   return scale.filter(([low, high]) => low <= value && (high === null || value < high));
@@ -372,7 +665,9 @@ function outputResponses(spec, matrices, velocity, frequencies, outputs) {
 
 const COMPUTE = {
   modes(spec, view, design, matrices) {
-    return { frequencies: naturalFrequencies(matrices.M, matrices.K) };
+    const result = { frequencies: naturalFrequencies(matrices.M, matrices.K) };
+    if (view.damping) result.damping = dampedModes(matrices.M, matrices.C, matrices.K).ratios;
+    return result;
   },
   response(spec, view, design, matrices) {
     const velocity = resolve(view.velocity, design);
@@ -523,6 +818,16 @@ const DRAW = {
       view.labels.forEach((label, i) => {
         if (i) p.append(", ");
         p.append(`${label} `, number(result.frequencies[i], view.digits[i], `mode-${i}`), " Hz");
+      });
+      if (!result.damping) return;
+      // one ratio per mode beside its frequency; an overdamped mode gives two real poles
+      // (each zeta = 1), and then the ratios are listed by |s| without mode names
+      const named = result.damping.length === result.frequencies.length;
+      p.append(named ? "; damping ratios ζ: " : "; damping ratios ζ (by |s|; a real pole: 1): ");
+      result.damping.forEach((zeta, i) => {
+        if (i) p.append(", ");
+        if (named) p.append(`${view.labels[i]} `);
+        p.append(number(zeta, view.damping.digits, `zeta-${i}`));
       });
     };
   },
@@ -869,7 +1174,10 @@ function render({ model, el }) {
     const readout = {};
     spec.views.forEach((view, i) => {
       const r = result.views[i];
-      if (view.type === "modes") readout.natural_frequencies = r.frequencies;
+      if (view.type === "modes") {
+        readout.natural_frequencies = r.frequencies;
+        if (r.damping) readout.damping_ratios = r.damping;
+      }
       if (view.type === "rms") {
         readout.rms = Object.fromEntries(view.outputs.map((o, k) => [o.name, r.steady[k]]));
         if (r.comfort) readout.comfort = r.comfort;

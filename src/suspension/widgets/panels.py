@@ -57,7 +57,7 @@ def half_car_panel(car, frequencies, velocity, controls) -> Panel:
         "reference": {c["name"]: c["value"] for c in controls},
         "views": [
             {"type": "modes", "labels": ["bounce", "pitch", "wheel hop", "and"],
-             "digits": [2, 2, 1, 1]},
+             "digits": [2, 2, 1, 1], "damping": {"digits": 2}},
             {"type": "response", "frequencies": np.asarray(frequencies, float).tolist(),
              "velocity": float(velocity), "outputs": _outputs(HALF_CAR_RESPONSES),
              "logx": False, "logy": True, "reference": True, "height": 180},
@@ -98,7 +98,8 @@ def quarter_car_panel(car, frequencies, bump, velocity, controls, duration=3.0, 
         "reference": {c["name"]: c["value"] for c in controls},
         "roads": {"bump": periodic_road_data(bump, period, samples, max_wavenumber=10.0)},
         "views": [
-            {"type": "modes", "labels": ["body", "wheel hop"], "digits": [2, 1]},
+            {"type": "modes", "labels": ["body", "wheel hop"], "digits": [2, 1],
+             "damping": {"digits": 2}},
             {"type": "response", "frequencies": np.asarray(frequencies, float).tolist(),
              "velocity": float(velocity),
              "outputs": _outputs([("body_displacement", "body transmissibility",
