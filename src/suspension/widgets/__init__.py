@@ -7,9 +7,9 @@ matrices and their derivatives in the design parameters
 weighting's analog sections, the comfort scale -- and the browser does only generic numerics on
 them: small complex linear solves per frequency, Parseval RMS, harmonic synthesis of steady-state
 time histories, and small eigenproblems (the undamped natural frequencies from ``M`` and ``K``,
-the damping ratios from the eigenvalues of the state matrix ``[[0, I], [-M^-1 K, -M^-1 C]]``). So the same panel is live in JupyterLab and in
-the static HTML book (no kernel, no server), and in JupyterLab its values are traits synced to
-Python::
+the damping ratios from the eigenvalues of the state matrix ``[[0, I], [-M^-1 K, -M^-1 C]]``).
+So the same panel is live in JupyterLab and in the static HTML book (no kernel, no server), and
+in JupyterLab its values are traits synced to Python::
 
     panel = frequency_panel(car, ...)
     panel                      # display it

@@ -6,8 +6,8 @@
 // X(p) = X0 + sum_j (p_j - p0_j) dX_j, solves small complex linear systems per frequency, sums
 // harmonics (Parseval RMS, time histories) and solves small eigenproblems (symmetric: the
 // undamped natural frequencies; general real, by Hessenberg + shifted QR: the damping ratios
-// from the state matrix). uPlot
-// (vendored, pinned in package-lock.json) is prepended to this file by Python as `uPlot`.
+// from the state matrix). uPlot (vendored, pinned in package-lock.json) is prepended to this
+// file by Python as `uPlot`.
 
 const TWO_PI = 2 * Math.PI;
 
