@@ -446,8 +446,8 @@ def check_operators(root, design):
 
 def check_front(root, design):
     spec = root.evaluate("(root) => ({tables: root.suspension.spec.tables, "
-                         "F: root.suspension.spec.front.F, outputs: root.suspension.spec.views[2]"
-                         ".outputs})")
+                         "F: root.suspension.spec.front.F, outputs: root.suspension.spec.views"
+                         ".find(v => v.type === 'rms').outputs})")
     index = int(design["solution"])
     x = [spec["tables"]["solution"][name][index] for name in ("k3", "k4", "c1", "c2")]
     road = suspension.RandomRoad(roughness="C", velocity=20.0, seed=0)
@@ -462,6 +462,14 @@ def check_front(root, design):
         assert math.isclose(shown[f"design-{name}"][0], value, rel_tol=RTOL)
     verdict = root.locator(".suspension-comfort").inner_text()
     assert verdict == " / ".join(comfort.comfort_class(steady["body_acceleration_wk"]))
+    # the 3-D view follows the picker: its ring and its readout are the chosen design's
+    assert root.locator(".suspension-front3d").evaluate("e => e.suspension.selected") == index
+    for k, (value, scale, digits) in enumerate([(steady["travel_front"], 1e3, 2),
+                                                (steady["travel_rear"], 1e3, 2),
+                                                (steady["body_acceleration"], 1.0, 3)]):
+        got, text = shown[f"front3d-{k}"]
+        assert math.isclose(got, scale * value, rel_tol=RTOL), (k, got, scale * value)
+        assert text == f"{scale * value:.{digits}f}"
 
 
 PANEL_CHECKS = {
@@ -533,6 +541,7 @@ def test_every_control_of_every_panel_updates_the_panel(book_html, browser, chap
                 check(root, design)
         if chapter == "07_optimizing":
             click_on_the_front(page, root, check)
+            rotate_and_pick_in_3d(page, root, check)
     context.close()
     external = [url for url in requests if not url.startswith(("file:", "data:", "blob:"))]
     assert not external, f"requests left for other hosts: {external}"
@@ -561,6 +570,50 @@ def click_on_the_front(page, root, check):
         assert (cx, cy) == (x, y), (target, chosen)  # the clicked design (or one on top of it)
         assert snapshot(page, root) != before, f"clicking design {target} changed nothing"
         check(root, panel_design(root))
+
+
+def rotate_and_pick_in_3d(page, root, check):
+    """The 3-D view turns by keyboard and by dragging, and a design clicked in it is chosen."""
+    view = root.locator(".suspension-front3d")
+    canvas = view.locator("canvas")
+    slider = root.locator("input[name=solution]")
+    canvas.scroll_into_view_if_needed()
+
+    def picture():
+        return canvas.evaluate("c => c.toDataURL()")
+
+    def angles():
+        return view.evaluate("e => [e.suspension.azimuth, e.suspension.elevation]")
+
+    canvas.focus()
+    for key in ("ArrowLeft", "ArrowUp", "ArrowRight", "ArrowDown"):
+        before, turned = picture(), angles()
+        canvas.press(key)
+        assert angles() != turned, f"{key} did not turn the 3-D view"
+        assert picture() != before, f"{key} left the 3-D picture unchanged"
+        assert "seen from azimuth" in view.locator(".suspension-readout").inner_text()
+    box = canvas.bounding_box()
+    before, turned = picture(), angles()
+    page.mouse.move(box["x"] + 0.5 * box["width"], box["y"] + 0.5 * box["height"])
+    page.mouse.down()
+    page.mouse.move(box["x"] + 0.7 * box["width"], box["y"] + 0.6 * box["height"], steps=6)
+    page.mouse.up()
+    assert angles() != turned and picture() != before, "dragging did not turn the 3-D view"
+    screen = "(e, i) => e.suspension.screen[i]"
+    for candidates in ((5, 6), (20, 21), (1, 2)):
+        target = next(i for i in candidates if i != int(slider.input_value()))
+        x, y = view.evaluate(screen, target)
+        before = snapshot(page, root)
+        page.mouse.click(box["x"] + x, box["y"] + y)
+        chosen = int(slider.input_value())
+        assert view.evaluate(screen, chosen) == [x, y], (target, chosen)  # or one on top of it
+        assert snapshot(page, root) != before, f"clicking design {target} in 3-D changed nothing"
+        check(root, panel_design(root))   # the readouts, 3-D one included, are the package's
+    canvas.focus()
+    chosen = int(slider.input_value())
+    canvas.press("PageUp")
+    assert int(slider.input_value()) == chosen + 1
+    check(root, panel_design(root))
 
 
 # ---------------------------------------------------------------------------------------------

@@ -698,6 +698,9 @@ const COMPUTE = {
   front(spec, view, design) {
     return { selected: design[view.control] };
   },
+  front3d(spec, view, design) {
+    return { selected: design[view.control] };
+  },
   profile(spec, view, design) {
     const road = spec.roads[resolve(view.road, design)];
     const factor = view.scale[design[view.scale_control]];
@@ -997,6 +1000,201 @@ DRAW.front = (el, spec, view, { width, registry, select }) => {
   return (result) => {
     selected = result.selected;
     chart.batch(() => chart.redraw(false));
+  };
+};
+
+/**
+ * Orthographic projection of points (rows [x, y, z], each axis scaled to [-1, 1] by `box`
+ * [[low, high] per axis]) seen from `azimuth` about the vertical z axis and `elevation` above
+ * the x-y plane (radians). Returns rows [right, up, depth] (depth: larger is nearer).
+ */
+export function project(points, box, azimuth, elevation) {
+  const ca = Math.cos(azimuth);
+  const sa = Math.sin(azimuth);
+  const ce = Math.cos(elevation);
+  const se = Math.sin(elevation);
+  return points.map((point) => {
+    const [x, y, z] = point.map((v, k) => (2 * (v - box[k][0])) / (box[k][1] - box[k][0] || 1) - 1);
+    const right = ca * x - sa * y;
+    const toward = sa * x + ca * y; // horizontal, away from the viewer
+    return [right, ce * z - se * toward, se * z - ce * toward];
+  });
+}
+
+DRAW.front3d = (el, spec, view, { width, select }) => {
+  const wrapper = document.createElement("div");
+  wrapper.className = "suspension-front3d";
+  const caption = document.createElement("p");
+  caption.className = "suspension-title suspension-view-title";
+  caption.textContent = view.title;
+  const canvas = document.createElement("canvas");
+  const size = { width: Math.min(width, 560), height: view.height || 380 };
+  const ratio = window.devicePixelRatio || 1;
+  canvas.width = size.width * ratio;
+  canvas.height = size.height * ratio;
+  canvas.style.width = `${size.width}px`;
+  canvas.style.height = `${size.height}px`;
+  canvas.tabIndex = 0;
+  canvas.setAttribute("role", "application");
+  canvas.setAttribute("aria-roledescription", "rotatable 3-D scatter plot");
+  canvas.setAttribute("aria-label", `${view.title}. ${view.keys}`);
+  const readout = document.createElement("p");
+  readout.className = "suspension-readout";
+  readout.setAttribute("aria-live", "polite");
+  const help = document.createElement("p");
+  help.className = "suspension-note";
+  help.textContent = `${view.legend} ${view.keys}`;
+  wrapper.append(caption, canvas, help, readout);
+  el.appendChild(wrapper);
+  const points = view.points;
+  const all = [...points, view.default];
+  const box = [0, 1, 2].map((k) => {
+    const values = all.map((p) => p[k]);
+    const low = Math.min(...values);
+    const high = Math.max(...values);
+    const pad = 0.05 * (high - low || Math.abs(high) || 1);
+    return [low - pad, high + pad];
+  });
+  const state = { azimuth: view.azimuth, elevation: view.elevation, selected: 0, screen: [] };
+  wrapper.suspension = state; // for the tests
+  const STEP = (5 * Math.PI) / 180;
+  const clampElevation = (e) => Math.max(-Math.PI / 2, Math.min(Math.PI / 2, e));
+  const ctx = canvas.getContext("2d");
+  const toScreen = ([right, up]) => {
+    const scale = 0.27 * Math.min(size.width, size.height); // the box's diagonal fits: sqrt 3
+    return [size.width / 2 + scale * right, size.height / 2 - scale * up];
+  };
+  const draw = () => {
+    ctx.setTransform(ratio, 0, 0, ratio, 0, 0);
+    ctx.clearRect(0, 0, size.width, size.height);
+    ctx.fillStyle = "#fff";
+    ctx.fillRect(0, 0, size.width, size.height);
+    ctx.font = FONT;
+    // the box's edges, and the three axes from the low corner with their labels and ranges
+    const corners = [];
+    for (let c = 0; c < 8; c++) corners.push([0, 1, 2].map((k) => box[k][(c >> k) & 1]));
+    const projected = project(corners, box, state.azimuth, state.elevation).map(toScreen);
+    ctx.strokeStyle = "#ccc";
+    ctx.lineWidth = 1;
+    for (let c = 0; c < 8; c++) {
+      for (let k = 0; k < 3; k++) {
+        const d = c | (1 << k);
+        if (d === c) continue;
+        ctx.beginPath();
+        ctx.moveTo(...projected[c]);
+        ctx.lineTo(...projected[d]);
+        ctx.stroke();
+      }
+    }
+    ctx.strokeStyle = "#000";
+    ctx.fillStyle = "#000";
+    view.axes.forEach((label, k) => {
+      const end = projected[1 << k];
+      ctx.beginPath();
+      ctx.moveTo(...projected[0]);
+      ctx.lineTo(...end);
+      ctx.stroke();
+      const text = `${label} (${format(box[k][0], view.digits[k])} to ` +
+        `${format(box[k][1], view.digits[k])} ${view.units[k]})`;
+      // beyond the axis' far end, clamped into the canvas
+      const along = [end[0] - projected[0][0], end[1] - projected[0][1]];
+      const length = Math.hypot(...along) || 1;
+      const textWidth = ctx.measureText(text).width;
+      const tip = [end[0] + (12 * along[0]) / length, end[1] + (12 * along[1]) / length];
+      let lx = along[0] < 0 ? tip[0] - textWidth : along[0] > 0.3 * length ? tip[0]
+        : tip[0] - textWidth / 2;
+      const ly = Math.max(14, Math.min(size.height - 6, tip[1] + 4));
+      lx = Math.max(4, Math.min(size.width - 4 - textWidth, lx));
+      ctx.textAlign = "left";
+      ctx.fillText(text, lx, ly);
+    });
+    // the designs, far to near
+    const seen = project(points, box, state.azimuth, state.elevation);
+    state.screen = seen.map(toScreen);
+    const order = seen.map((p, i) => i).sort((i, j) => seen[i][2] - seen[j][2]);
+    for (const i of order) {
+      const [x, y] = state.screen[i];
+      const near = (seen[i][2] + 1.8) / 3.6; // lighter far away
+      ctx.fillStyle = COLOURS[0];
+      ctx.globalAlpha = 0.45 + 0.55 * Math.max(0, Math.min(1, near));
+      ctx.beginPath();
+      ctx.arc(x, y, 3.5, 0, 2 * Math.PI);
+      ctx.fill();
+    }
+    ctx.globalAlpha = 1;
+    const [sx, sy] = toScreen(project([view.default], box, state.azimuth, state.elevation)[0]);
+    ctx.fillStyle = "#000";
+    STAR(ctx, sx, sy, 9);
+    const [cx, cy] = state.screen[state.selected];
+    ctx.strokeStyle = COLOURS[3];
+    ctx.lineWidth = 2.5;
+    ctx.beginPath();
+    ctx.arc(cx, cy, 7, 0, 2 * Math.PI);
+    ctx.stroke();
+    const degrees = (a) => Math.round((a * 180) / Math.PI);
+    const chosen = points[state.selected];
+    readout.replaceChildren(`${view.readout} ${state.selected}: `);
+    view.axes.forEach((label, k) => {
+      if (k) readout.append(", ");
+      readout.append(`${label} `, number(chosen[k], view.digits[k], `front3d-${k}`),
+        ` ${view.units[k]}`);
+    });
+    readout.append(`; seen from azimuth ${degrees(state.azimuth)}°, elevation ` +
+      `${degrees(state.elevation)}°.`);
+  };
+  const rotate = (dAzimuth, dElevation) => {
+    state.azimuth += dAzimuth;
+    state.elevation = clampElevation(state.elevation + dElevation);
+    draw();
+  };
+  canvas.addEventListener("keydown", (event) => {
+    const moves = { ArrowLeft: [-STEP, 0], ArrowRight: [STEP, 0], ArrowUp: [0, STEP],
+      ArrowDown: [0, -STEP] };
+    if (event.key in moves) {
+      rotate(...moves[event.key]);
+    } else if (event.key === "PageUp" || event.key === "PageDown") {
+      const next = state.selected + (event.key === "PageUp" ? 1 : -1);
+      if (next >= 0 && next < points.length) select(view.control, next);
+    } else {
+      return;
+    }
+    event.preventDefault();
+  });
+  let drag = null;
+  canvas.addEventListener("pointerdown", (event) => {
+    drag = { x: event.clientX, y: event.clientY, moved: 0 };
+    canvas.setPointerCapture(event.pointerId);
+  });
+  canvas.addEventListener("pointermove", (event) => {
+    if (!drag) return;
+    const dx = event.clientX - drag.x;
+    const dy = event.clientY - drag.y;
+    drag.moved += Math.abs(dx) + Math.abs(dy);
+    drag.x = event.clientX;
+    drag.y = event.clientY;
+    rotate(dx * 0.01, dy * 0.01);
+  });
+  canvas.addEventListener("pointerup", (event) => {
+    const wasClick = drag && drag.moved < 4;
+    drag = null;
+    if (!wasClick) return;
+    const bounds = canvas.getBoundingClientRect();
+    const x = event.clientX - bounds.left;
+    const y = event.clientY - bounds.top;
+    let best = -1;
+    let distance = 12; // pixels: a click farther from every design picks nothing
+    state.screen.forEach(([px, py], i) => {
+      const d = Math.hypot(px - x, py - y);
+      if (d < distance) {
+        distance = d;
+        best = i;
+      }
+    });
+    if (best >= 0) select(view.control, best);
+  });
+  return (result) => {
+    state.selected = result.selected;
+    draw();
   };
 };
 

@@ -230,6 +230,17 @@ def front_panel(car, road, X, F, default_F, duration=3.0, dt=0.0025, note=None) 
              "ylabel": "RMS body acceleration (m/s²)",
              "legend": "Blue: the designs of the front; red ring: the chosen one; black star: "
                        "the default car."},
+            {"type": "front3d", "control": "solution", "title": "the front in 3-D",
+             "points": np.column_stack([1e3 * F[:, 1], 1e3 * F[:, 2], F[:, 0]]).tolist(),
+             "default": [1e3 * default_F[1], 1e3 * default_F[2], default_F[0]],
+             "axes": ["RMS front travel", "RMS rear travel", "RMS body acceleration"],
+             "units": ["mm", "mm", "m/s²"], "digits": [2, 2, 3],
+             "azimuth": -0.6, "elevation": 0.45,
+             "readout": "3-D view, chosen design",
+             "legend": "Blue: the designs (paler: farther); red ring: the chosen one; black "
+                       "star: the default car.",
+             "keys": "Drag, or focus the plot and press the arrow keys, to rotate it; click a "
+                     "design, or press Page Up / Page Down, to choose it."},
             {"type": "design", "label": "Chosen design",
              "parameters": [{"name": "k3", "label": "k3", "unit": "N/m"},
                             {"name": "k4", "label": "k4", "unit": "N/m"},
