@@ -182,8 +182,10 @@ def front_panel(car, road, X, F, default_F, duration=3.0, dt=0.0025, note=None) 
     """Chapter 7: explore a precomputed Pareto front; pick a design by slider or click.
 
     The front (designs ``X`` and objectives ``F``, as ``SuspensionProblem.optimize`` returns
-    them) is computed by NSGA-II in Python at build time; the browser draws it, and for the
-    chosen design its steady-state time histories on ``road`` and its RMS table by Parseval
+    them) is computed by NSGA-II in Python at build time; the browser draws it -- its
+    comfort-travel projection and a rotatable 3-D view of the three objectives (drag or arrow
+    keys; a click, Page Up/Down or the slider picks a design, and all views follow) -- and for
+    the chosen design its steady-state time histories on ``road`` and its RMS table by Parseval
     (which reproduces the row of ``F``) with the ISO 2631-1 comfort class.
 
     Parameters
