@@ -32,7 +32,8 @@ ARGS = ["--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
         "--disable-background-networking", "--disable-component-update", "--disable-sync",
         "--allow-file-access-from-files"]
 EXPORTS = ("formMatrices", "frequencyResponse", "parsevalRms", "synthesize", "sampleRms",
-           "naturalFrequencies", "sectionsGain", "computePanel", "comfortBands")
+           "naturalFrequencies", "sectionsGain", "computePanel", "comfortBands", "eigenvalues",
+           "stateMatrix", "dampedModes")
 
 
 def browser_or_skip():
@@ -110,6 +111,56 @@ def test_frequency_response_matches_batched_frequency_response(module_page, desi
     for got, name in zip(result["magnitude"], reference):
         close(got, np.abs(reference[name][0]))
     close(result["modes"], CAR.replace(**named).natural_frequencies())
+
+
+# Designs for the damped modes: the defaults, the book's extremes, and near-critical damping
+# (a mode with zeta within 1e-2 or 1e-3 of 1, beside overdamped modes that give real poles).
+DAMPED_CASES = [
+    (suspension.QuarterCar(), None),
+    (suspension.QuarterCar(cs=200.0, ms=500.0), None),
+    (suspension.QuarterCar(cs=4_904.0), (0.985, 0.995)),
+    (suspension.QuarterCar(cs=4_922.0), (0.998, 0.9995)),
+    (CAR, None),
+    (CAR.replace(k3=40_000.0, k4=9_000.0, c1=5_200.0, c2=300.0), None),
+    (CAR.replace(k3=8_000.0, k4=60_000.0, c1=100.0, c2=6_000.0), None),
+    (CAR.replace(c1=6_000.0, c2=6_000.0), (0.995, 0.999)),
+]
+
+
+@pytest.mark.parametrize("car, near_critical", DAMPED_CASES)
+def test_damped_modes_match_the_package(module_page, car, near_critical):
+    M, C, K, _ = car.matrices()
+    got = run(module_page, """
+        const [M, C, K] = spec;
+        return {A: P.stateMatrix(M, C, K), modes: P.dampedModes(M, C, K)};
+    """, [M.tolist(), C.tolist(), K.tolist()], None)
+    A = car.state_space().A
+    assert np.allclose(got["A"], A, rtol=1e-12, atol=1e-12 * np.abs(A).max())
+    frequencies, ratios = suspension.linear.damped_modes(A)
+    close(got["modes"]["ratios"], car.damping_ratios())
+    close(got["modes"]["ratios"], ratios)
+    close(got["modes"]["frequencies"], frequencies)
+    if near_critical:   # the case is what it says: one mode just below critical damping
+        low, high = near_critical
+        assert np.any((ratios > low) & (ratios < high)), ratios
+        assert np.any(ratios == 1.0), ratios   # and an overdamped mode: two real poles
+
+
+@pytest.mark.parametrize("n", [2, 5, 8, 10])
+def test_eigenvalues_of_general_real_matrices(module_page, n):
+    rng = np.random.default_rng(n)
+    # badly scaled, as a state matrix is (stiffness / mass ~ 1e5 beside the identity's ones)
+    scale = 10.0 ** rng.uniform(-3, 3, n)
+    A = rng.standard_normal((n, n)) * scale[:, None] / scale[None, :]
+    got = run(module_page, "const e = P.eigenvalues(spec); return [Array.from(e.re), "
+                           "Array.from(e.im)];", A.tolist(), None)
+    values = np.array(got[0]) + 1j * np.array(got[1])
+    expected = np.linalg.eigvals(A)
+    size = np.abs(expected).max()
+    # a complex pair is exactly conjugate in both, so sorting by (real, imaginary) pairs them up
+    assert np.allclose(np.sort_complex(values), np.sort_complex(expected), rtol=0,
+                       atol=1e-11 * size)
+    assert np.count_nonzero(values.imag == 0) == np.count_nonzero(expected.imag == 0)
 
 
 def test_complex_response_real_and_imaginary_parts(module_page):
@@ -264,6 +315,13 @@ def check_modes(root, car, digits):
         got, text = shown[f"mode-{i}"]
         assert math.isclose(got, value, rel_tol=RTOL), (i, got, value)
         assert text == f"{value:.{digit}f}", (text, value)
+    ratios = car.damping_ratios()   # computed in the browser from the state matrix
+    assert sorted(k for k in shown if k.startswith("zeta-")) == sorted(
+        f"zeta-{i}" for i in range(ratios.size))
+    for i, value in enumerate(ratios):
+        got, text = shown[f"zeta-{i}"]
+        assert math.isclose(got, value, rel_tol=RTOL), (i, got, value)
+        assert text == f"{value:.2f}", (text, value)
 
 
 def view_results(root):
@@ -388,8 +446,8 @@ def check_operators(root, design):
 
 def check_front(root, design):
     spec = root.evaluate("(root) => ({tables: root.suspension.spec.tables, "
-                         "F: root.suspension.spec.front.F, outputs: root.suspension.spec.views[2]"
-                         ".outputs})")
+                         "F: root.suspension.spec.front.F, outputs: root.suspension.spec.views"
+                         ".find(v => v.type === 'rms').outputs})")
     index = int(design["solution"])
     x = [spec["tables"]["solution"][name][index] for name in ("k3", "k4", "c1", "c2")]
     road = suspension.RandomRoad(roughness="C", velocity=20.0, seed=0)
@@ -404,6 +462,14 @@ def check_front(root, design):
         assert math.isclose(shown[f"design-{name}"][0], value, rel_tol=RTOL)
     verdict = root.locator(".suspension-comfort").inner_text()
     assert verdict == " / ".join(comfort.comfort_class(steady["body_acceleration_wk"]))
+    # the 3-D view follows the picker: its ring and its readout are the chosen design's
+    assert root.locator(".suspension-front3d").evaluate("e => e.suspension.selected") == index
+    for k, (value, scale, digits) in enumerate([(steady["travel_front"], 1e3, 2),
+                                                (steady["travel_rear"], 1e3, 2),
+                                                (steady["body_acceleration"], 1.0, 3)]):
+        got, text = shown[f"front3d-{k}"]
+        assert math.isclose(got, scale * value, rel_tol=RTOL), (k, got, scale * value)
+        assert text == f"{scale * value:.{digits}f}"
 
 
 PANEL_CHECKS = {
@@ -442,11 +508,6 @@ def book_html(request):
     return html
 
 
-# The theme's sphinx-thebe script is included twice by every page of the book (also without any
-# panel): a page error of the theme, not of the panels.
-BENIGN_PAGE_ERRORS = ("Identifier 'THEBE_JS_URL' has already been declared",)
-
-
 @pytest.mark.parametrize("chapter", sorted(PANEL_CHECKS))
 def test_every_control_of_every_panel_updates_the_panel(book_html, browser, chapter):
     html = book_html
@@ -480,12 +541,13 @@ def test_every_control_of_every_panel_updates_the_panel(book_html, browser, chap
                 check(root, design)
         if chapter == "07_optimizing":
             click_on_the_front(page, root, check)
+            rotate_and_pick_in_3d(page, root, check)
     context.close()
     external = [url for url in requests if not url.startswith(("file:", "data:", "blob:"))]
     assert not external, f"requests left for other hosts: {external}"
     assert not failed, f"{chapter}: files missing from the book: {failed}"
     errors = [text for text in errors
-              if not text.startswith(("Got invalid theme mode",) + BENIGN_PAGE_ERRORS)]
+              if not text.startswith("Got invalid theme mode")]
     assert not errors, f"{chapter}: console errors {errors}"
 
 
@@ -508,6 +570,50 @@ def click_on_the_front(page, root, check):
         assert (cx, cy) == (x, y), (target, chosen)  # the clicked design (or one on top of it)
         assert snapshot(page, root) != before, f"clicking design {target} changed nothing"
         check(root, panel_design(root))
+
+
+def rotate_and_pick_in_3d(page, root, check):
+    """The 3-D view turns by keyboard and by dragging, and a design clicked in it is chosen."""
+    view = root.locator(".suspension-front3d")
+    canvas = view.locator("canvas")
+    slider = root.locator("input[name=solution]")
+    canvas.scroll_into_view_if_needed()
+
+    def picture():
+        return canvas.evaluate("c => c.toDataURL()")
+
+    def angles():
+        return view.evaluate("e => [e.suspension.azimuth, e.suspension.elevation]")
+
+    canvas.focus()
+    for key in ("ArrowLeft", "ArrowUp", "ArrowRight", "ArrowDown"):
+        before, turned = picture(), angles()
+        canvas.press(key)
+        assert angles() != turned, f"{key} did not turn the 3-D view"
+        assert picture() != before, f"{key} left the 3-D picture unchanged"
+        assert "seen from azimuth" in view.locator(".suspension-readout").inner_text()
+    box = canvas.bounding_box()
+    before, turned = picture(), angles()
+    page.mouse.move(box["x"] + 0.5 * box["width"], box["y"] + 0.5 * box["height"])
+    page.mouse.down()
+    page.mouse.move(box["x"] + 0.7 * box["width"], box["y"] + 0.6 * box["height"], steps=6)
+    page.mouse.up()
+    assert angles() != turned and picture() != before, "dragging did not turn the 3-D view"
+    screen = "(e, i) => e.suspension.screen[i]"
+    for candidates in ((5, 6), (20, 21), (1, 2)):
+        target = next(i for i in candidates if i != int(slider.input_value()))
+        x, y = view.evaluate(screen, target)
+        before = snapshot(page, root)
+        page.mouse.click(box["x"] + x, box["y"] + y)
+        chosen = int(slider.input_value())
+        assert view.evaluate(screen, chosen) == [x, y], (target, chosen)  # or one on top of it
+        assert snapshot(page, root) != before, f"clicking design {target} in 3-D changed nothing"
+        check(root, panel_design(root))   # the readouts, 3-D one included, are the package's
+    canvas.focus()
+    chosen = int(slider.input_value())
+    canvas.press("PageUp")
+    assert int(slider.input_value()) == chosen + 1
+    check(root, panel_design(root))
 
 
 # ---------------------------------------------------------------------------------------------

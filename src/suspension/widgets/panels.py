@@ -57,7 +57,7 @@ def half_car_panel(car, frequencies, velocity, controls) -> Panel:
         "reference": {c["name"]: c["value"] for c in controls},
         "views": [
             {"type": "modes", "labels": ["bounce", "pitch", "wheel hop", "and"],
-             "digits": [2, 2, 1, 1]},
+             "digits": [2, 2, 1, 1], "damping": {"digits": 2}},
             {"type": "response", "frequencies": np.asarray(frequencies, float).tolist(),
              "velocity": float(velocity), "outputs": _outputs(HALF_CAR_RESPONSES),
              "logx": False, "logy": True, "reference": True, "height": 180},
@@ -98,7 +98,8 @@ def quarter_car_panel(car, frequencies, bump, velocity, controls, duration=3.0, 
         "reference": {c["name"]: c["value"] for c in controls},
         "roads": {"bump": periodic_road_data(bump, period, samples, max_wavenumber=10.0)},
         "views": [
-            {"type": "modes", "labels": ["body", "wheel hop"], "digits": [2, 1]},
+            {"type": "modes", "labels": ["body", "wheel hop"], "digits": [2, 1],
+             "damping": {"digits": 2}},
             {"type": "response", "frequencies": np.asarray(frequencies, float).tolist(),
              "velocity": float(velocity),
              "outputs": _outputs([("body_displacement", "body transmissibility",
@@ -181,8 +182,10 @@ def front_panel(car, road, X, F, default_F, duration=3.0, dt=0.0025, note=None) 
     """Chapter 7: explore a precomputed Pareto front; pick a design by slider or click.
 
     The front (designs ``X`` and objectives ``F``, as ``SuspensionProblem.optimize`` returns
-    them) is computed by NSGA-II in Python at build time; the browser draws it, and for the
-    chosen design its steady-state time histories on ``road`` and its RMS table by Parseval
+    them) is computed by NSGA-II in Python at build time; the browser draws it -- its
+    comfort-travel projection and a rotatable 3-D view of the three objectives (drag or arrow
+    keys; a click, Page Up/Down or the slider picks a design, and all views follow) -- and for
+    the chosen design its steady-state time histories on ``road`` and its RMS table by Parseval
     (which reproduces the row of ``F``) with the ISO 2631-1 comfort class.
 
     Parameters
@@ -229,6 +232,17 @@ def front_panel(car, road, X, F, default_F, duration=3.0, dt=0.0025, note=None) 
              "ylabel": "RMS body acceleration (m/s²)",
              "legend": "Blue: the designs of the front; red ring: the chosen one; black star: "
                        "the default car."},
+            {"type": "front3d", "control": "solution", "title": "the front in 3-D",
+             "points": np.column_stack([1e3 * F[:, 1], 1e3 * F[:, 2], F[:, 0]]).tolist(),
+             "default": [1e3 * default_F[1], 1e3 * default_F[2], default_F[0]],
+             "axes": ["RMS front travel", "RMS rear travel", "RMS body acceleration"],
+             "units": ["mm", "mm", "m/s²"], "digits": [2, 2, 3],
+             "azimuth": -0.6, "elevation": 0.45,
+             "readout": "3-D view, chosen design",
+             "legend": "Blue: the designs (paler: farther); red ring: the chosen one; black "
+                       "star: the default car.",
+             "keys": "Drag, or focus the plot and press the arrow keys, to rotate it; click a "
+                     "design, or press Page Up / Page Down, to choose it."},
             {"type": "design", "label": "Chosen design",
              "parameters": [{"name": "k3", "label": "k3", "unit": "N/m"},
                             {"name": "k4", "label": "k4", "unit": "N/m"},
