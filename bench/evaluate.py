@@ -109,8 +109,9 @@ def time_integrator(car, road, designs, integrator) -> tuple[float, np.ndarray]:
 
 
 def scipy_rk45(rhs, t_eval):
-    solution = scipy.integrate.solve_ivp(rhs, (0.0, DURATION), np.zeros(8), method="RK45",
-                                         t_eval=t_eval, rtol=RTOL, atol=ATOL)
+    solution = scipy.integrate.solve_ivp(
+        rhs, (0.0, DURATION), np.zeros(8), method="RK45", t_eval=t_eval, rtol=RTOL, atol=ATOL
+    )
     if not solution.success:
         raise RuntimeError(solution.message)
     return solution.y.T
@@ -133,8 +134,12 @@ def best_of(function, repeats: int):
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--designs", type=int, default=100, help="number of random designs")
-    parser.add_argument("--timed", type=int, default=None,
-                        help="run (a) and (b) on the first M designs only (default: all)")
+    parser.add_argument(
+        "--timed",
+        type=int,
+        default=None,
+        help="run (a) and (b) on the first M designs only (default: all)",
+    )
     args = parser.parse_args(argv)
     if args.designs < 1:
         parser.error("--designs must be at least 1")
@@ -171,11 +176,15 @@ def main(argv=None) -> int:
         "(c) exact FOH, batch": objectives_c[:timed],
         "(d) frequency domain, batch": objectives_d[:timed],
     }
-    print(f"HalfCar default, {args.designs} random designs (k3, k4, c1, c2 in [0.5, 2] x default, "
-          f"seed 2017); class C road (seed 0) at {VELOCITY:g} m/s; {DURATION:g} s from rest")
+    print(
+        f"HalfCar default, {args.designs} random designs (k3, k4, c1, c2 in [0.5, 2] x default, "
+        f"seed 2017); class C road (seed 0) at {VELOCITY:g} m/s; {DURATION:g} s from rest"
+    )
     if timed < args.designs:
-        print(f"(a) and (b) timed on the first {timed} designs and extrapolated per design; "
-              f"differences over those {timed}")
+        print(
+            f"(a) and (b) timed on the first {timed} designs and extrapolated per design; "
+            f"differences over those {timed}"
+        )
     print()
     header = f"{'time/design':>12s} {'speed-up vs (a)':>16s} {'max rel. diff vs (a)':>21s}"
     print(f"{'method':34s} {header}")
@@ -189,8 +198,11 @@ def main(argv=None) -> int:
         print(f"{name:34s} {seconds * 1e3:9.3f} ms {speed:15.1f}x {diff:>21s}")
     print()
     print("largest relative difference from (a) per objective:")
-    for label, other in (("(b)", objectives_b), ("(c)", objectives_c[:timed]),
-                         ("(d)", objectives_d[:timed])):
+    for label, other in (
+        ("(b)", objectives_b),
+        ("(c)", objectives_c[:timed]),
+        ("(d)", objectives_d[:timed]),
+    ):
         worst = np.max(np.abs(other / objectives_a - 1.0), axis=0)
         print(f"  {label} " + ", ".join(f"{n} {w:.2e}" for n, w in zip(OBJECTIVES, worst)))
     print()
@@ -201,18 +213,24 @@ def main(argv=None) -> int:
     period = road.length / VELOCITY
     steady = simulate(car, road, VELOCITY, run_in + period, DT, method="exact", designs=designs)
     steady_rms = np.column_stack([steady.rms(start=run_in)[name] for name in OBJECTIVES])
-    print(f"  Check: (c) over one road period ({period:g} s) after a {run_in:g} s run-in differs "
-          f"from (d) by at most {np.max(np.abs(steady_rms / objectives_d - 1.0)):.1e}.")
+    print(
+        f"  Check: (c) over one road period ({period:g} s) after a {run_in:g} s run-in differs "
+        f"from (d) by at most {np.max(np.abs(steady_rms / objectives_d - 1.0)):.1e}."
+    )
 
     reference = per_design["(a) scipy solve_ivp RK45, loop"]
     speed_d = reference / per_design["(d) frequency domain, batch"]
     agreement_c = np.max(np.abs(objectives_c[:timed] / objectives_a - 1.0))
     ok_d, ok_c = speed_d >= SPEED_TARGET_D, agreement_c <= AGREEMENT_TARGET_C
     print()
-    print(f"target (d) >= {SPEED_TARGET_D:g}x faster than (a): {speed_d:.0f}x  "
-          f"{'PASS' if ok_d else 'FAIL'}")
-    print(f"target (c) within {AGREEMENT_TARGET_C:g} of (a): {agreement_c:.2e}  "
-          f"{'PASS' if ok_c else 'FAIL'}")
+    print(
+        f"target (d) >= {SPEED_TARGET_D:g}x faster than (a): {speed_d:.0f}x  "
+        f"{'PASS' if ok_d else 'FAIL'}"
+    )
+    print(
+        f"target (c) within {AGREEMENT_TARGET_C:g} of (a): {agreement_c:.2e}  "
+        f"{'PASS' if ok_c else 'FAIL'}"
+    )
     return 0 if ok_c and ok_d else 1
 
 

@@ -39,8 +39,12 @@ import time
 
 import numpy as np
 
-from suspension.multiobjective import fast_non_dominated_sort, hypervolume, non_dominated_rank
-from suspension.multiobjective import nsga2
+from suspension.multiobjective import (
+    fast_non_dominated_sort,
+    hypervolume,
+    non_dominated_rank,
+    nsga2,
+)
 from suspension.zdt import DTLZ2, ZDT1
 
 PROBLEMS = {"ZDT1": (ZDT1(30), (1.1, 1.1)), "DTLZ2": (DTLZ2(12, 3), (1.1, 1.1, 1.1))}
@@ -90,8 +94,15 @@ def compare(name: str, pop_size: int, seeds: int) -> dict:
             seconds[who].append((time.perf_counter() - start) / generations)
             hv[who].append(hypervolume(front, ref))
     ours, theirs = np.median(seconds["ours"]), np.median(seconds["pymoo"])
-    return dict(name=name, N=pop_size, generations=generations, ours=ours, pymoo=theirs,
-                ratio=theirs / ours, hv=hv)
+    return dict(
+        name=name,
+        N=pop_size,
+        generations=generations,
+        ours=ours,
+        pymoo=theirs,
+        ratio=theirs / ours,
+        hv=hv,
+    )
 
 
 def summary(values) -> str:
@@ -130,8 +141,10 @@ def sort_only(name: str, pop_size: int) -> str:
         paper_text = f"{times['paper'] * 1e3:9.2f}"
     else:
         paper_text = f"{'(skipped)':>9}"
-    return (f"{name:<6} {F.shape[0]:>6} {paper_text} {times['fast'] * 1e3:9.2f} "
-            f"{times['pymoo'] * 1e3:9.2f}   {'yes' if same else 'NO'}")
+    return (
+        f"{name:<6} {F.shape[0]:>6} {paper_text} {times['fast'] * 1e3:9.2f} "
+        f"{times['pymoo'] * 1e3:9.2f}   {'yes' if same else 'NO'}"
+    )
 
 
 def peak_resident_bytes() -> int:
@@ -155,13 +168,24 @@ def large_population_child(name: str) -> None:
     result = nsga2(problem, problem.bounds, LARGE_POPULATION, 10, 0)
     seconds = time.perf_counter() - start
     peak = peak_resident_bytes()
-    print(json.dumps(dict(peak=peak, before=before, seconds=seconds,
-                          front=int(result.F.shape[0]), hv=hypervolume(result.F, ref))))
+    print(
+        json.dumps(
+            dict(
+                peak=peak,
+                before=before,
+                seconds=seconds,
+                front=int(result.F.shape[0]),
+                hv=hypervolume(result.F, ref),
+            )
+        )
+    )
 
 
 def large_population(name: str) -> dict:
     output = subprocess.run(
-        [sys.executable, __file__, "--large-child", name], capture_output=True, text=True,
+        [sys.executable, __file__, "--large-child", name],
+        capture_output=True,
+        text=True,
         check=True,
     ).stdout
     return json.loads(output.strip().splitlines()[-1])
@@ -182,10 +206,14 @@ def main(argv: list[str] | None = None) -> int:
         run_ours(PROBLEMS[name][0], 100, 3, 0)
         run_pymoo(PROBLEMS[name][0], 100, 3, 0)
 
-    print(f"NSGA-II time per generation (whole run / generations), median over seeds "
-          f"0..{args.seeds - 1}; final first-front hypervolume median [min, max]")
-    header = (f"{'problem':<7} {'N':>5} {'gens':>4} {'ours ms':>9} {'pymoo ms':>9} "
-              f"{'speed-up':>8}  {'ours HV':<26} {'pymoo HV':<26}")
+    print(
+        f"NSGA-II time per generation (whole run / generations), median over seeds "
+        f"0..{args.seeds - 1}; final first-front hypervolume median [min, max]"
+    )
+    header = (
+        f"{'problem':<7} {'N':>5} {'gens':>4} {'ours ms':>9} {'pymoo ms':>9} "
+        f"{'speed-up':>8}  {'ours HV':<26} {'pymoo HV':<26}"
+    )
     print(header)
     print("-" * len(header))
     rows = []
@@ -193,10 +221,12 @@ def main(argv: list[str] | None = None) -> int:
         for size in args.sizes:
             row = compare(name, size, args.seeds)
             rows.append(row)
-            print(f"{name:<7} {size:>5} {row['generations']:>4} {row['ours'] * 1e3:>9.2f} "
-                  f"{row['pymoo'] * 1e3:>9.2f} {row['ratio']:>7.1f}x  "
-                  f"{summary(row['hv']['ours']):<26} {summary(row['hv']['pymoo']):<26}",
-                  flush=True)
+            print(
+                f"{name:<7} {size:>5} {row['generations']:>4} {row['ours'] * 1e3:>9.2f} "
+                f"{row['pymoo'] * 1e3:>9.2f} {row['ratio']:>7.1f}x  "
+                f"{summary(row['hv']['ours']):<26} {summary(row['hv']['pymoo']):<26}",
+                flush=True,
+            )
     print("-" * len(header))
 
     print("\nsorting 2N designs of a merged population (best of 5; ms)")
@@ -205,20 +235,27 @@ def main(argv: list[str] | None = None) -> int:
         for size in args.sizes:
             print(sort_only(name, size), flush=True)
 
-    print(f"\npopulation {LARGE_POPULATION} ({2 * LARGE_POPULATION} designs sorted per "
-          "generation), 10 generations, fresh process")
+    print(
+        f"\npopulation {LARGE_POPULATION} ({2 * LARGE_POPULATION} designs sorted per "
+        "generation), 10 generations, fresh process"
+    )
     memory_ok = True
     for name in args.problems:
         large = large_population(name)
         memory_ok = memory_ok and large["peak"] < MEMORY_LIMIT
-        print(f"{name:<6} peak RSS {large['peak'] / 1024**2:7.0f} MiB (after imports "
-              f"{large['before'] / 1024**2:.0f} MiB), {large['seconds']:.1f} s, "
-              f"final front {large['front']} designs, HV {large['hv']:.4f}", flush=True)
+        print(
+            f"{name:<6} peak RSS {large['peak'] / 1024**2:7.0f} MiB (after imports "
+            f"{large['before'] / 1024**2:.0f} MiB), {large['seconds']:.1f} s, "
+            f"final front {large['front']} designs, HV {large['hv']:.4f}",
+            flush=True,
+        )
 
     slowest = min(rows, key=lambda row: row["ratio"])
     speed_ok = slowest["ratio"] >= SPEED_TARGET
-    print(f"\nslowest speed-up {slowest['ratio']:.1f}x ({slowest['name']}, N = {slowest['N']}; "
-          f"target >= {SPEED_TARGET:g}x): {'met' if speed_ok else 'NOT met'}")
+    print(
+        f"\nslowest speed-up {slowest['ratio']:.1f}x ({slowest['name']}, N = {slowest['N']}; "
+        f"target >= {SPEED_TARGET:g}x): {'met' if speed_ok else 'NOT met'}"
+    )
     print(f"peak memory at N = {LARGE_POPULATION} below 2 GiB: {'met' if memory_ok else 'NOT met'}")
     return 0 if speed_ok and memory_ok else 1
 

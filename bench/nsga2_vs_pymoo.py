@@ -193,8 +193,10 @@ def main(argv: list[str] | None = None) -> int:
         rows.append(compare(name, args.seeds, args.generations))
         print(table_row(rows[-1]), flush=True)
     print("-" * len(header))
-    print(f"our test problems vs pymoo's on 100 random designs each: max |difference| = "
-          f"{problems_difference():.1e}")
+    print(
+        f"our test problems vs pymoo's on 100 random designs each: max |difference| = "
+        f"{problems_difference():.1e}"
+    )
     print(
         "our hypervolume vs pymoo's HV indicator on every front: max |difference| = "
         f"{max(row['hv_check'] for row in rows):.1e}"

@@ -23,17 +23,35 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 MOVES = 25
-ARGS = ["--no-sandbox", "--disable-gpu", "--no-first-run", "--disable-background-networking",
-        "--allow-file-access-from-files"]
+ARGS = [
+    "--no-sandbox",
+    "--disable-gpu",
+    "--no-first-run",
+    "--disable-background-networking",
+    "--allow-file-access-from-files",
+]
 
 CASES = [
     # chapter, panel index, slider, limit (ms), kernel: (last cell id, callback with {k3})
-    ("02_half_car", 0, "k3", 16.0,
-     ("cell-28", "plot_responses(k3={k3}, k4=22_000.0, c1=1_600.0, c2=1_500.0)")),
-    ("05_ride_comfort", 0, "k3", 50.0,
-     ("cell-19", "process_this_solution(k3={k3}, k4=22_000.0, c1=1_600.0, c2=1_500.0, "
-                 "ms=1000.0, m1=45.4, m2=45.4, k1=192_000.0, k2=192_000.0, roughness='C', "
-                 "speed=20.0)")),
+    (
+        "02_half_car",
+        0,
+        "k3",
+        16.0,
+        ("cell-28", "plot_responses(k3={k3}, k4=22_000.0, c1=1_600.0, c2=1_500.0)"),
+    ),
+    (
+        "05_ride_comfort",
+        0,
+        "k3",
+        50.0,
+        (
+            "cell-19",
+            "process_this_solution(k3={k3}, k4=22_000.0, c1=1_600.0, c2=1_500.0, "
+            "ms=1000.0, m1=45.4, m2=45.4, k1=192_000.0, k2=192_000.0, roughness='C', "
+            "speed=20.0)",
+        ),
+    ),
 ]
 
 
@@ -74,8 +92,9 @@ def kernel_medians() -> dict[str, float]:
         try:
             for cell in notebook.cells:
                 if cell.cell_type == "code":
-                    reply = client.execute_interactive(cell.source, timeout=600,
-                                                       output_hook=lambda message: None)
+                    reply = client.execute_interactive(
+                        cell.source, timeout=600, output_hook=lambda message: None
+                    )
                     assert reply["content"]["status"] == "ok", (chapter, cell.get("id"))
                 if cell.get("id") == last_cell:
                     break
@@ -83,8 +102,9 @@ def kernel_medians() -> dict[str, float]:
             for move in range(MOVES):
                 code = callback.format(k3=8_000.0 + 1_000.0 * move)
                 start = time.perf_counter()
-                reply = client.execute_interactive(code, timeout=120,
-                                                   output_hook=lambda message: None)
+                reply = client.execute_interactive(
+                    code, timeout=120, output_hook=lambda message: None
+                )
                 times.append(1e3 * (time.perf_counter() - start))
                 assert reply["content"]["status"] == "ok", chapter
             out[chapter] = statistics.median(times)

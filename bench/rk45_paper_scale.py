@@ -51,9 +51,21 @@ DURATION, DT = 10.0, 0.005
 
 def run_cli(generations: int, folder: str) -> tuple[float, dict]:
     output = os.path.join(folder, "results.txt")
-    command = [sys.executable, "-m", "suspension", "optimize", "--method", "rk45",
-               "--pop-size", "100", "--generations", str(generations), "--no-progress",
-               "--output", output]
+    command = [
+        sys.executable,
+        "-m",
+        "suspension",
+        "optimize",
+        "--method",
+        "rk45",
+        "--pop-size",
+        "100",
+        "--generations",
+        str(generations),
+        "--no-progress",
+        "--output",
+        output,
+    ]
     cpu_before = resource.getrusage(resource.RUSAGE_CHILDREN)
     start = time.perf_counter()
     subprocess.run(command, check=True, capture_output=True, text=True)
@@ -83,12 +95,18 @@ def shared_against_per_design() -> dict:
     batch_seconds = time.perf_counter() - start
     shared_attempts = (batch.cost["n_accepted"] + batch.cost["n_rejected"]) // 100
     # Each design alone, by the one-design integrator (the old loop), on a sample of designs.
-    sample = designs[:: 25]
+    sample = designs[::25]
     alone, alone_seconds = [], []
     for row in sample:
         start = time.perf_counter()
-        single = simulate(car.replace(k3=row[0], k4=row[1], c1=row[2], c2=row[3]), road, None,
-                          DURATION, DT, method="rk45")
+        single = simulate(
+            car.replace(k3=row[0], k4=row[1], c1=row[2], c2=row[3]),
+            road,
+            None,
+            DURATION,
+            DT,
+            method="rk45",
+        )
         alone_seconds.append(time.perf_counter() - start)
         alone.append(single.cost["n_accepted"] + single.cost["n_rejected"])
     # The road at the 6 stage times of one step, for all designs (shared step) or at 100
@@ -103,48 +121,71 @@ def shared_against_per_design() -> dict:
             road.at_time(t, delay=(car.a + car.b) / road.velocity)
             best = min(best, time.perf_counter() - begin)
         times[label] = best
-    return dict(batch_seconds=batch_seconds, shared_attempts=shared_attempts, alone=alone,
-                alone_seconds=float(np.mean(alone_seconds)), road=times)
+    return dict(
+        batch_seconds=batch_seconds,
+        shared_attempts=shared_attempts,
+        alone=alone,
+        alone_seconds=float(np.mean(alone_seconds)),
+        road=times,
+    )
 
 
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--generations", type=int, default=100)
-    parser.add_argument("--check", type=int, default=10,
-                        help="designs of the final front re-evaluated by solve_ivp (default 10)")
+    parser.add_argument(
+        "--check",
+        type=int,
+        default=10,
+        help="designs of the final front re-evaluated by solve_ivp (default 10)",
+    )
     args = parser.parse_args(argv)
 
     print(f"load average before: {os.getloadavg()[0]:.1f} on {os.cpu_count()} CPUs")
     with tempfile.TemporaryDirectory() as folder:
         seconds, cpu, record = run_cli(args.generations, folder)
     n_designs = 100 * args.generations
-    print(f"suspension optimize --method rk45 --pop-size 100 --generations {args.generations}: "
-          f"{seconds:.1f} s wall, {cpu:.1f} s CPU, for {n_designs} designs "
-          f"({seconds / n_designs * 1e3:.2f} ms a design)")
+    print(
+        f"suspension optimize --method rk45 --pop-size 100 --generations {args.generations}: "
+        f"{seconds:.1f} s wall, {cpu:.1f} s CPU, for {n_designs} designs "
+        f"({seconds / n_designs * 1e3:.2f} ms a design)"
+    )
     difference, n_checked = check_front(record, args.check)
-    print(f"final front, {n_checked} designs re-evaluated one by one by solve_ivp (RK45, same "
-          f"tolerances): largest relative difference of the objectives {difference:.1e} "
-          f"(tolerance {RMS_TOLERANCE:g})")
+    print(
+        f"final front, {n_checked} designs re-evaluated one by one by solve_ivp (RK45, same "
+        f"tolerances): largest relative difference of the objectives {difference:.1e} "
+        f"(tolerance {RMS_TOLERANCE:g})"
+    )
 
     choice = shared_against_per_design()
     alone = np.array(choice["alone"])
     print("\none generation's 100 random designs, 10 s of road:")
-    print(f"  shared step (batch): {choice['shared_attempts']} step attempts, "
-          f"{choice['batch_seconds']:.2f} s for all 100")
-    print(f"  each design alone: {alone.min()}..{alone.max()} attempts (sample of {alone.size}); "
-          f"a per-design-step batch needs >= {alone.max()} rounds")
+    print(
+        f"  shared step (batch): {choice['shared_attempts']} step attempts, "
+        f"{choice['batch_seconds']:.2f} s for all 100"
+    )
+    print(
+        f"  each design alone: {alone.min()}..{alone.max()} attempts (sample of {alone.size}); "
+        f"a per-design-step batch needs >= {alone.max()} rounds"
+    )
     road = choice["road"]
-    print(f"  road at one step's 6 stage times, both tyres: {road['shared'] * 1e6:.0f} us once "
-          f"for all designs (shared) vs {road['per-design'] * 1e6:.0f} us at 100 designs' own "
-          f"times (per design), per step")
-    print(f"  one design after another (the old loop): {choice['alone_seconds']:.2f} s a design, "
-          f"{choice['alone_seconds'] * n_designs / 3600:.1f} h for {n_designs} designs")
+    print(
+        f"  road at one step's 6 stage times, both tyres: {road['shared'] * 1e6:.0f} us once "
+        f"for all designs (shared) vs {road['per-design'] * 1e6:.0f} us at 100 designs' own "
+        f"times (per design), per step"
+    )
+    print(
+        f"  one design after another (the old loop): {choice['alone_seconds']:.2f} s a design, "
+        f"{choice['alone_seconds'] * n_designs / 3600:.1f} h for {n_designs} designs"
+    )
     print(f"load average after: {os.getloadavg()[0]:.1f}")
 
     time_ok = seconds < TIME_TARGET * args.generations / 100
     agree_ok = difference <= RMS_TOLERANCE
-    print(f"\nrun under {TIME_TARGET:g} s: {'met' if time_ok else 'NOT met'}; objectives within "
-          f"{RMS_TOLERANCE:g} of solve_ivp: {'met' if agree_ok else 'NOT met'}")
+    print(
+        f"\nrun under {TIME_TARGET:g} s: {'met' if time_ok else 'NOT met'}; objectives within "
+        f"{RMS_TOLERANCE:g} of solve_ivp: {'met' if agree_ok else 'NOT met'}"
+    )
     return 0 if time_ok and agree_ok else 1
 
 

@@ -18,9 +18,9 @@ import time
 import numpy as np
 
 from suspension.frequency import rms_response
+from suspension.half_car import HALF_CAR_OUTPUTS, HalfCar
 from suspension.objectives import objective_matrix
 from suspension.problem import SuspensionProblem
-from suspension.half_car import HALF_CAR_OUTPUTS, HalfCar
 from suspension.road import RandomRoad
 
 
@@ -142,8 +142,10 @@ def tyres(car, road, rng, count: int, repeats: int) -> None:
         t_batch = median_time(batched, max(3, repeats // 3))
         t_loop = median_time(loop, 3)
         ratio = t_loop / t_batch
-        print(f"objective_matrix: {count} tyre designs (k1, k2) x {len(chosen)} harmonics "
-              f"({label}), 3 objectives")
+        print(
+            f"objective_matrix: {count} tyre designs (k1, k2) x {len(chosen)} harmonics "
+            f"({label}), 3 objectives"
+        )
         print(f"  batched (parameters=k1,k2):  {t_batch * 1e3:8.2f} ms")
         print(
             f"  loop of single designs:      {t_loop * 1e3:8.2f} ms   ratio {ratio:5.1f}x"

@@ -10,24 +10,30 @@ from pathlib import Path
 
 import nbformat
 import pytest
-
 from test_book import browser_or_skip
 
 ROOT = Path(__file__).resolve().parents[1]
 AXE = ROOT / "node_modules" / "axe-core" / "axe.min.js"
 FAILING_IMPACTS = ("serious", "critical")
 ARGS = [
-    "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
-    "--disable-background-networking", "--disable-component-update", "--disable-sync",
+    "--no-sandbox",
+    "--disable-gpu",
+    "--disable-quic",
+    "--no-first-run",
+    "--disable-background-networking",
+    "--disable-component-update",
+    "--disable-sync",
     "--allow-file-access-from-files",
 ]
 NOTEBOOK_PAGES = sorted(
-    f"{folder}/{path.stem}" for folder in ("book", "exercises")
+    f"{folder}/{path.stem}"
+    for folder in ("book", "exercises")
     for path in (ROOT / folder).glob("*.ipynb")
 )
 # Wait until MathJax has typeset the page (a no-op on pages without math).
-MATH_DONE = ("() => window.MathJax && MathJax.startup"
-             " ? MathJax.startup.promise.then(() => true) : true")
+MATH_DONE = (
+    "() => window.MathJax && MathJax.startup ? MathJax.startup.promise.then(() => true) : true"
+)
 
 
 WIDGET_STATE = "application/vnd.jupyter.widget-state+json"
@@ -55,21 +61,43 @@ def serious_violations(result: dict) -> list[str]:
     for violation in result["violations"]:
         if violation["impact"] in FAILING_IMPACTS:
             targets = [" ".join(map(str, node["target"])) for node in violation["nodes"][:3]]
-            lines.append(f"{violation['id']} ({violation['impact']}, {len(violation['nodes'])} "
-                         f"nodes): {violation['help']} -- e.g. {targets}")
+            lines.append(
+                f"{violation['id']} ({violation['impact']}, {len(violation['nodes'])} "
+                f"nodes): {violation['help']} -- e.g. {targets}"
+            )
     return lines
 
 
 def test_serious_violations_are_reported():
     """The filter keeps serious and critical violations and drops moderate and minor ones."""
-    result = {"violations": [
-        {"id": "image-alt", "impact": "critical", "help": "Images must have alternative text",
-         "nodes": [{"target": ["img"]}]},
-        {"id": "color-contrast", "impact": "serious", "help": "contrast",
-         "nodes": [{"target": ["p"]}, {"target": ["a"]}]},
-        {"id": "region", "impact": "moderate", "help": "landmarks", "nodes": [{"target": ["div"]}]},
-        {"id": "heading-order", "impact": "minor", "help": "order", "nodes": [{"target": ["h3"]}]},
-    ]}
+    result = {
+        "violations": [
+            {
+                "id": "image-alt",
+                "impact": "critical",
+                "help": "Images must have alternative text",
+                "nodes": [{"target": ["img"]}],
+            },
+            {
+                "id": "color-contrast",
+                "impact": "serious",
+                "help": "contrast",
+                "nodes": [{"target": ["p"]}, {"target": ["a"]}],
+            },
+            {
+                "id": "region",
+                "impact": "moderate",
+                "help": "landmarks",
+                "nodes": [{"target": ["div"]}],
+            },
+            {
+                "id": "heading-order",
+                "impact": "minor",
+                "help": "order",
+                "nodes": [{"target": ["h3"]}],
+            },
+        ]
+    }
     lines = serious_violations(result)
     assert [line.split(" ")[0] for line in lines] == ["image-alt", "color-contrast"]
     assert "2 nodes" in lines[1]
@@ -85,9 +113,10 @@ def test_every_page_passes_the_axe_audit(built_book):
     _, html = built_book
     pages, redirects = book_pages(html)
     missing = {f"{name}.html" for name in NOTEBOOK_PAGES} - {
-        str(p.relative_to(html)) for p in pages}
+        str(p.relative_to(html)) for p in pages
+    }
     assert not missing, f"pages not built: {missing}"
-    for path, target in redirects:      # index.html: a bare meta refresh, nothing to audit
+    for path, target in redirects:  # index.html: a bare meta refresh, nothing to audit
         assert (path.parent / target).exists(), f"{path.name} redirects to a missing {target}"
     found: dict[str, list[str]] = {}
     audited = 0
@@ -98,13 +127,15 @@ def test_every_page_passes_the_axe_audit(built_book):
         for path in pages:
             page.goto(path.as_uri(), wait_until="load")
             page.evaluate(MATH_DONE)
-            if WIDGET_STATE in path.read_text(encoding="utf-8"):   # audit the rendered controls
-                page.wait_for_selector(".widget-hslider, .widget-dropdown, .suspension-panel",
-                                       timeout=30_000)
+            if WIDGET_STATE in path.read_text(encoding="utf-8"):  # audit the rendered controls
+                page.wait_for_selector(
+                    ".widget-hslider, .widget-dropdown, .suspension-panel", timeout=30_000
+                )
                 page.wait_for_timeout(300)
             page.add_script_tag(path=str(AXE))
-            result = page.evaluate("async () => await axe.run(document, "
-                                   "{resultTypes: ['violations']})")
+            result = page.evaluate(
+                "async () => await axe.run(document, {resultTypes: ['violations']})"
+            )
             audited += 1
             lines = serious_violations(result)
             if lines:
@@ -123,7 +154,7 @@ def figure_alts(page_html: str) -> list[str]:
     images = re.findall(r"<img\b[^>]*>", page_html)
     alts = []
     for tag in images:
-        if "_images/" not in tag:      # only the notebook's own figures
+        if "_images/" not in tag:  # only the notebook's own figures
             continue
         match = re.search(r'\balt="([^"]*)"', tag)
         alts.append(match.group(1) if match else None)

@@ -7,7 +7,6 @@ import re
 from pathlib import Path
 
 import pytest
-
 from conftest import chromium_path
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -85,8 +84,13 @@ def test_chapter_renders_offline_in_headless_chromium(built_book, chapter):
         browser = playwright.chromium.launch(
             executable_path=executable,
             args=[
-                "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
-                "--disable-background-networking", "--disable-component-update", "--disable-sync",
+                "--no-sandbox",
+                "--disable-gpu",
+                "--disable-quic",
+                "--no-first-run",
+                "--disable-background-networking",
+                "--disable-component-update",
+                "--disable-sync",
                 "--allow-file-access-from-files",
             ],
         )
@@ -94,17 +98,22 @@ def test_chapter_renders_offline_in_headless_chromium(built_book, chapter):
         page = context.new_page()
         page.on("request", lambda request: requests.append(request.url))
         page.on("requestfailed", lambda request: failed.append(request.url))
-        page.on("console", lambda message: errors.append(message.text)
-                if message.type == "error" else None)
+        page.on(
+            "console",
+            lambda message: errors.append(message.text) if message.type == "error" else None,
+        )
         page.on("pageerror", lambda error: errors.append(f"page error: {error}"))
         page.goto(page_path.as_uri(), wait_until="load")
         page.wait_for_selector("mjx-container", timeout=30_000)
         if has_widgets:
-            page.wait_for_selector(".widget-hslider, .widget-dropdown, .suspension-panel",
-                                   timeout=30_000)
+            page.wait_for_selector(
+                ".widget-hslider, .widget-dropdown, .suspension-panel", timeout=30_000
+            )
         page.wait_for_timeout(500)  # let fonts requested by the widgets and MathJax arrive
-        controls = page.locator(".widget-hslider, .widget-dropdown, .widget-inline-hbox, "
-                                ".suspension-panel input, .suspension-panel select").count()
+        controls = page.locator(
+            ".widget-hslider, .widget-dropdown, .widget-inline-hbox, "
+            ".suspension-panel input, .suspension-panel select"
+        ).count()
         math = page.locator("mjx-container").count()
         math_errors = page.locator("mjx-merror").count()
         browser.close()

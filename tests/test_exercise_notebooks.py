@@ -25,7 +25,10 @@ def execute(path, **environment):
     os.environ.update(environment)
     try:  # the kernel inherits the environment of this process
         NotebookClient(
-            notebook, timeout=120, kernel_name="python3", allow_errors=True,
+            notebook,
+            timeout=120,
+            kernel_name="python3",
+            allow_errors=True,
             resources={"metadata": {"path": str(path.parent)}},
         ).execute()
     finally:
@@ -35,8 +38,9 @@ def execute(path, **environment):
 
 
 def text_of(cell):
-    return "".join(output.get("text", "") for output in cell.outputs
-                   if output.output_type == "stream")
+    return "".join(
+        output.get("text", "") for output in cell.outputs if output.output_type == "stream"
+    )
 
 
 @pytest.mark.parametrize("path", EXERCISES, ids=lambda p: p.name)
@@ -62,6 +66,5 @@ def test_untouched_exercise_fails_every_check_when_graded(path):
         errors = [output for output in cell.outputs if output.output_type == "error"]
         assert errors and errors[0].ename == "AssertionError"
         assert errors[0].evalue.startswith(NOT_DONE), errors[0].evalue
-    other = [cell for cell in notebook.cells
-             if cell.cell_type == "code" and cell not in checks]
+    other = [cell for cell in notebook.cells if cell.cell_type == "code" and cell not in checks]
     assert not any(output.output_type == "error" for cell in other for output in cell.outputs)

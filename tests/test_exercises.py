@@ -21,7 +21,11 @@ def test_strip_solution_keeps_indentation_and_surroundings():
 
 @pytest.mark.parametrize(
     "source",
-    ["### BEGIN SOLUTION\nx = 1", "x = 1\n### END SOLUTION", "### BEGIN SOLUTION\n### BEGIN SOLUTION"],
+    [
+        "### BEGIN SOLUTION\nx = 1",
+        "x = 1\n### END SOLUTION",
+        "### BEGIN SOLUTION\n### BEGIN SOLUTION",
+    ],
 )
 def test_unbalanced_markers_are_rejected(source):
     with pytest.raises(ValueError, match="SOLUTION"):
@@ -30,7 +34,9 @@ def test_unbalanced_markers_are_rejected(source):
 
 def make_solution():
     notebook = nbformat.v4.new_notebook()
-    cell = nbformat.v4.new_code_cell("def f():\n    ### BEGIN SOLUTION\n    return 1\n    ### END SOLUTION")
+    cell = nbformat.v4.new_code_cell(
+        "def f():\n    ### BEGIN SOLUTION\n    return 1\n    ### END SOLUTION"
+    )
     cell.metadata["nbgrader"] = {"solution": True, "grade_id": "f", "locked": False}
     cell.outputs = [nbformat.v4.new_output("stream", text="1")]
     cell.execution_count = 3
@@ -75,7 +81,9 @@ def test_committed_exercises_equal_the_generator_output():
         expected = render(exercise_notebook(nbformat.read(solution, as_version=4)))
         exercise = ROOT / "exercises" / solution.name
         assert exercise.exists(), f"{exercise} missing: run `make exercises`"
-        assert exercise.read_text(encoding="utf-8") == expected, f"{exercise} is stale: run `make exercises`"
+        assert exercise.read_text(encoding="utf-8") == expected, (
+            f"{exercise} is stale: run `make exercises`"
+        )
     assert {p.name for p in (ROOT / "exercises").glob("*.ipynb")} == {
         p.name for p in (ROOT / "solutions").glob("*.ipynb")
     }
@@ -123,8 +131,9 @@ def test_check_mode_defaults_to_the_course_folders(monkeypatch, capsys):
 def test_hidden_tests_are_removed_from_exercises():
     from suspension.exercises import strip_hidden_tests
 
-    source = ('check("a", f)\n### BEGIN HIDDEN TESTS\n'
-              'check("a", f, hidden=True)\n### END HIDDEN TESTS')
+    source = (
+        'check("a", f)\n### BEGIN HIDDEN TESTS\ncheck("a", f, hidden=True)\n### END HIDDEN TESTS'
+    )
     assert strip_hidden_tests(source) == 'check("a", f)'
     with pytest.raises(ValueError, match="HIDDEN TESTS"):
         strip_hidden_tests("### BEGIN HIDDEN TESTS\nx = 1")
@@ -149,8 +158,9 @@ def test_nbgrader_source_keeps_solutions_and_hidden_tests_under_an_exercise_titl
     from suspension.exercises import write_nbgrader_course
 
     written = write_nbgrader_course(ROOT / "solutions", tmp_path)
-    assert [p.parent.name for p in written] == [p.stem for p in sorted(
-        (ROOT / "solutions").glob("*.ipynb"))]
+    assert [p.parent.name for p in written] == [
+        p.stem for p in sorted((ROOT / "solutions").glob("*.ipynb"))
+    ]
     for path in written:
         notebook = nbformat.read(path, as_version=4)
         assert notebook.cells[0].source.startswith("# Exercises:"), path.name
@@ -167,8 +177,10 @@ def test_readme_states_the_number_of_autograded_tasks():
         sum("check" in cell.metadata.get("tags", []) for cell in nbformat.read(path, 4).cells)
         for path in sorted((ROOT / "solutions").glob("*.ipynb"))
     ]
-    sentence = re.search(r"exercise notebook with (\d+)–(\d+) autograded tasks \((\d+) in all\)",
-                         (ROOT / "README.md").read_text(encoding="utf-8"))
+    sentence = re.search(
+        r"exercise notebook with (\d+)–(\d+) autograded tasks \((\d+) in all\)",
+        (ROOT / "README.md").read_text(encoding="utf-8"),
+    )
     assert sentence, "README: 'Each chapter has an exercise notebook with N–M autograded tasks'"
     assert tuple(map(int, sentence.groups())) == (min(counts), max(counts), sum(counts))
     assert min(counts) >= 4

@@ -130,7 +130,9 @@ def test_single_harmonic_rms_is_amplitude_times_gain_over_sqrt2():
     car = HalfCar()
     road = HarmonicRoad([0.06], [0.01], [1.0])
     rms = rms_response(car, road, SPEED)
-    gain = abs(car.frequency_response([0.06 * SPEED], velocity=SPEED, output="body_acceleration")[0])
+    gain = abs(
+        car.frequency_response([0.06 * SPEED], velocity=SPEED, output="body_acceleration")[0]
+    )
     assert rms["body_acceleration"] == pytest.approx(0.01 * gain / math.sqrt(2), rel=1e-12)
 
 
@@ -391,10 +393,12 @@ def test_tyre_designs_are_batched_like_any_parameter():
         single = rms_response(HalfCar(k1=k1, k2=k2), PERIODIC_ROAD, SPEED)
         for name, value in single.items():
             assert batched[name][i] == pytest.approx(value, rel=1e-12), name
-    lever = rms_response(HalfCar(), PERIODIC_ROAD, SPEED, designs=[[1.2, 1.3]],
-                         parameters=("a", "b"))
+    lever = rms_response(
+        HalfCar(), PERIODIC_ROAD, SPEED, designs=[[1.2, 1.3]], parameters=("a", "b")
+    )
     single = rms_response(HalfCar(a=1.2, b=1.3), PERIODIC_ROAD, SPEED)
     assert lever["pitch"][0] == pytest.approx(single["pitch"], rel=1e-12)
     one = rms_response(HalfCar(), PERIODIC_ROAD, SPEED, designs=[[2e5]], parameters="k1")
     assert one["tire_force_front"][0] == pytest.approx(
-        rms_response(HalfCar(k1=2e5), PERIODIC_ROAD, SPEED)["tire_force_front"], rel=1e-12)
+        rms_response(HalfCar(k1=2e5), PERIODIC_ROAD, SPEED)["tire_force_front"], rel=1e-12
+    )

@@ -1,4 +1,4 @@
-"""The autograded tasks of Chapter 5: right answers pass, stubs are "not done", mistakes get hints."""
+"""The autograded tasks of Chapter 5: right answers pass, stubs are "not done", mistakes, hints."""
 
 import math
 
@@ -13,9 +13,14 @@ from suspension.grading._core import close
 TWO_PI = 2 * math.pi
 # ISO 2631-1 Annex A, table A.1 (Wk): corner frequencies in Hz and quality factors.
 F1, F2, F3, F4, Q4, F5, Q5, F6, Q6 = 0.4, 100.0, 12.5, 12.5, 0.63, 2.37, 0.91, 3.35, 0.91
-SCALE = ((0.0, 0.315, "not uncomfortable"), (0.315, 0.63, "a little uncomfortable"),
-         (0.5, 1.0, "fairly uncomfortable"), (0.8, 1.6, "uncomfortable"),
-         (1.25, 2.5, "very uncomfortable"), (2.0, math.inf, "extremely uncomfortable"))
+SCALE = (
+    (0.0, 0.315, "not uncomfortable"),
+    (0.315, 0.63, "a little uncomfortable"),
+    (0.5, 1.0, "fairly uncomfortable"),
+    (0.8, 1.6, "uncomfortable"),
+    (1.25, 2.5, "very uncomfortable"),
+    (2.0, math.inf, "extremely uncomfortable"),
+)
 
 
 @pytest.fixture(autouse=True)
@@ -43,20 +48,24 @@ def right_wk(f, in_hz=True, band_limits=True, step_gain=True):
     return np.abs(H)
 
 
-def right_objective_vector(t, states, acceleration, a, b, start, pitch_sign=1.0, run_in=True,
-                           order=(0, 1, 2)):
+def right_objective_vector(
+    t, states, acceleration, a, b, start, pitch_sign=1.0, run_in=True, order=(0, 1, 2)
+):
     keep = t >= start if run_in else np.ones(t.size, dtype=bool)
     zs, theta, z1, z2 = states[keep, :4].T
-    values = [right_rms(acceleration[keep]),
-              right_rms(zs + pitch_sign * a * theta - z1),
-              right_rms(zs - pitch_sign * b * theta - z2)]
+    values = [
+        right_rms(acceleration[keep]),
+        right_rms(zs + pitch_sign * a * theta - z1),
+        right_rms(zs - pitch_sign * b * theta - z2),
+    ]
     return np.array([values[i] for i in order])
 
 
 def right_design_objectives(design, car, road, velocity, names=None, **options):
     k3, k4, c1, c2 = design
-    rms = suspension.rms_response(car.replace(k3=k3, k4=k4, c1=c1, c2=c2), road, velocity,
-                                  **options)
+    rms = suspension.rms_response(
+        car.replace(k3=k3, k4=k4, c1=c1, c2=c2), road, velocity, **options
+    )
     names = names or ("body_acceleration", "travel_front", "travel_rear")
     return np.array([rms[name] for name in names])
 
@@ -88,44 +97,93 @@ RIGHT = {
         ("comfort.wk_magnitude", lambda f: right_wk(f, band_limits=False), "band-limiting"),
         ("comfort.wk_magnitude", lambda f: right_wk(f) ** 2, "|Wk|**2"),
         ("comfort.wk_magnitude", lambda f: 1j * right_wk(f), "np.abs"),
-        ("comfort.objective_vector", lambda *a: right_objective_vector(*a, pitch_sign=-1.0),
-         "sign of the pitch term"),
-        ("comfort.objective_vector", lambda *a: right_objective_vector(*a, run_in=False),
-         "run-in"),
-        ("comfort.objective_vector",
-         lambda t, x, acc, a, b, s: right_objective_vector(t, x, acc, b, a, s), "FRONT axle"),
-        ("comfort.objective_vector",
-         lambda t, x, acc, a, b, s: right_objective_vector(t, x, acc, 0.0, 0.0, s),
-         "The body pitches"),
-        ("comfort.objective_vector", lambda *a: right_objective_vector(*a, order=(0, 2, 1)),
-         "paper's order"),
-        ("comfort.design_objectives", lambda d, car, road, v: right_design_objectives(
-            car.design, car, road, v), "put the design into it"),
-        ("comfort.design_objectives", lambda d, car, road, v: right_design_objectives(
-            d[[1, 0, 3, 2]], car, road, v), "Front and rear are swapped"),
-        ("comfort.design_objectives", lambda d, car, road, v: right_design_objectives(
-            d[[2, 3, 0, 1]], car, road, v), "two springs first"),
-        ("comfort.design_objectives", lambda d, car, road, v: right_design_objectives(
-            d, car, road, v, ("body_acceleration", "travel_rear", "travel_front")),
-         "paper's order"),
-        ("comfort.design_objectives", lambda d, car, road, v: right_design_objectives(
-            d, car, road, v, ("body_displacement", "travel_front", "travel_rear")),
-         "not its displacement"),
-        ("comfort.design_objectives", lambda d, car, road, v: right_design_objectives(
-            d, car, road, v, ("body_acceleration_wk", "travel_front", "travel_rear"),
-            weighting=suspension.objectives.WK_WEIGHTING), "Wk-weighted"),
-        ("comfort.design_objectives", lambda d, car, road, v: right_design_objectives(
-            d, car, road, v, wheelbase_delay=False), "wheelbase delay"),
-        ("comfort.comfort_label",
-         lambda a_w: next(label for low, high, label in SCALE if low <= a_w < high), "overlap"),
-        ("comfort.comfort_label",
-         lambda a_w: [label for low, high, label in SCALE if low <= a_w < high][-1], "overlap"),
-        ("comfort.comfort_label",
-         lambda a_w: tuple(label for low, high, label in SCALE if low <= a_w < high),
-         "one string"),
-        ("comfort.comfort_label",
-         lambda a_w: " / ".join(label for low, high, label in SCALE if low < a_w <= high),
-         "lower limit"),
+        (
+            "comfort.objective_vector",
+            lambda *a: right_objective_vector(*a, pitch_sign=-1.0),
+            "sign of the pitch term",
+        ),
+        ("comfort.objective_vector", lambda *a: right_objective_vector(*a, run_in=False), "run-in"),
+        (
+            "comfort.objective_vector",
+            lambda t, x, acc, a, b, s: right_objective_vector(t, x, acc, b, a, s),
+            "FRONT axle",
+        ),
+        (
+            "comfort.objective_vector",
+            lambda t, x, acc, a, b, s: right_objective_vector(t, x, acc, 0.0, 0.0, s),
+            "The body pitches",
+        ),
+        (
+            "comfort.objective_vector",
+            lambda *a: right_objective_vector(*a, order=(0, 2, 1)),
+            "paper's order",
+        ),
+        (
+            "comfort.design_objectives",
+            lambda d, car, road, v: right_design_objectives(car.design, car, road, v),
+            "put the design into it",
+        ),
+        (
+            "comfort.design_objectives",
+            lambda d, car, road, v: right_design_objectives(d[[1, 0, 3, 2]], car, road, v),
+            "Front and rear are swapped",
+        ),
+        (
+            "comfort.design_objectives",
+            lambda d, car, road, v: right_design_objectives(d[[2, 3, 0, 1]], car, road, v),
+            "two springs first",
+        ),
+        (
+            "comfort.design_objectives",
+            lambda d, car, road, v: right_design_objectives(
+                d, car, road, v, ("body_acceleration", "travel_rear", "travel_front")
+            ),
+            "paper's order",
+        ),
+        (
+            "comfort.design_objectives",
+            lambda d, car, road, v: right_design_objectives(
+                d, car, road, v, ("body_displacement", "travel_front", "travel_rear")
+            ),
+            "not its displacement",
+        ),
+        (
+            "comfort.design_objectives",
+            lambda d, car, road, v: right_design_objectives(
+                d,
+                car,
+                road,
+                v,
+                ("body_acceleration_wk", "travel_front", "travel_rear"),
+                weighting=suspension.objectives.WK_WEIGHTING,
+            ),
+            "Wk-weighted",
+        ),
+        (
+            "comfort.design_objectives",
+            lambda d, car, road, v: right_design_objectives(d, car, road, v, wheelbase_delay=False),
+            "wheelbase delay",
+        ),
+        (
+            "comfort.comfort_label",
+            lambda a_w: next(label for low, high, label in SCALE if low <= a_w < high),
+            "overlap",
+        ),
+        (
+            "comfort.comfort_label",
+            lambda a_w: [label for low, high, label in SCALE if low <= a_w < high][-1],
+            "overlap",
+        ),
+        (
+            "comfort.comfort_label",
+            lambda a_w: tuple(label for low, high, label in SCALE if low <= a_w < high),
+            "one string",
+        ),
+        (
+            "comfort.comfort_label",
+            lambda a_w: " / ".join(label for low, high, label in SCALE if low < a_w <= high),
+            "lower limit",
+        ),
     ],
 )
 def test_usual_mistakes_get_their_hint(name, wrong, hint):

@@ -1,4 +1,4 @@
-"""The autograded tasks of Chapter 2: right answers pass, stubs are "not done", mistakes get hints."""
+"""The autograded tasks of Chapter 2: right answers pass, stubs are "not done", mistakes, hints."""
 
 import numpy as np
 import pytest
@@ -145,8 +145,12 @@ def test_wheelbase_filter_reference_is_where_a_symmetric_car_feels_nothing():
         a, b, velocity, _ = case.args
         half = (a + b) / 2
         symmetric = HalfCar(a=half, b=half, k3=20_000.0, k4=20_000.0, c1=1500.0, c2=1500.0)
-        response = symmetric.frequency_response(case.expected, velocity=velocity, output="body_acceleration")
-        nearby = symmetric.frequency_response(case.expected + 0.5, velocity=velocity, output="body_acceleration")
+        response = symmetric.frequency_response(
+            case.expected, velocity=velocity, output="body_acceleration"
+        )
+        nearby = symmetric.frequency_response(
+            case.expected + 0.5, velocity=velocity, output="body_acceleration"
+        )
         assert np.all(np.abs(response) < 1e-9 * np.abs(nearby))
 
 

@@ -22,8 +22,7 @@ def right_derivative(car, x, q):
     zs, zu, vs, vu = x
     suspension_force = car.ks * (zs - zu) + car.cs * (vs - vu)  # pushes the body down
     tyre_force = car.kt * (zu - q)  # pushes the wheel down when compressed
-    return np.array([vs, vu, -suspension_force / car.ms,
-                     (suspension_force - tyre_force) / car.mu])
+    return np.array([vs, vu, -suspension_force / car.ms, (suspension_force - tyre_force) / car.mu])
 
 
 def right_rk4(fun, t, y, h, stage_h=None, weights=(1, 2, 2, 1), offsets=(0.5, 0.5, 1.0)):
@@ -72,33 +71,65 @@ def derivative_variant(car, x, q, **change):
 @pytest.mark.parametrize(
     ("name", "wrong", "hint"),
     [
-        ("integrate.quarter_car_derivative", lambda car, x, q: right_derivative(car, x, q)[2:],
-         "all four derivatives"),
-        ("integrate.quarter_car_derivative",
-         lambda car, x, q: derivative_variant(car, x, q, no_road=True), "road is missing"),
-        ("integrate.quarter_car_derivative",
-         lambda car, x, q: derivative_variant(car, x, q, damper=-1.0), "sign of the damper"),
-        ("integrate.quarter_car_derivative",
-         lambda car, x, q: np.roll(right_derivative(car, x, q), 2), "order of the state"),
-        ("integrate.rk4_step", lambda f, t, y, h: right_rk4(f, t, y, h, stage_h=1.0),
-         "stages need the step size"),
-        ("integrate.rk4_step", lambda f, t, y, h: right_rk4(f, t, y, h, weights=(1, 1, 1, 1)),
-         "weights are not equal"),
-        ("integrate.rk4_step", lambda f, t, y, h: right_rk4(f, t, y, h, offsets=(0, 0, 0)),
-         "different times"),
+        (
+            "integrate.quarter_car_derivative",
+            lambda car, x, q: right_derivative(car, x, q)[2:],
+            "all four derivatives",
+        ),
+        (
+            "integrate.quarter_car_derivative",
+            lambda car, x, q: derivative_variant(car, x, q, no_road=True),
+            "road is missing",
+        ),
+        (
+            "integrate.quarter_car_derivative",
+            lambda car, x, q: derivative_variant(car, x, q, damper=-1.0),
+            "sign of the damper",
+        ),
+        (
+            "integrate.quarter_car_derivative",
+            lambda car, x, q: np.roll(right_derivative(car, x, q), 2),
+            "order of the state",
+        ),
+        (
+            "integrate.rk4_step",
+            lambda f, t, y, h: right_rk4(f, t, y, h, stage_h=1.0),
+            "stages need the step size",
+        ),
+        (
+            "integrate.rk4_step",
+            lambda f, t, y, h: right_rk4(f, t, y, h, weights=(1, 1, 1, 1)),
+            "weights are not equal",
+        ),
+        (
+            "integrate.rk4_step",
+            lambda f, t, y, h: right_rk4(f, t, y, h, offsets=(0, 0, 0)),
+            "different times",
+        ),
         ("integrate.rk4_step", lambda f, t, y, h: right_rk4(f, t, y, h) - y, "only the change"),
         ("integrate.rk4_step", right_euler, "one Euler step"),
-        ("integrate.largest_stable_euler_step",
-         lambda car: float(np.min(2.0 / np.abs(np.linalg.eigvals(car.state_space().A)))),
-         "real eigenvalue only"),
-        ("integrate.largest_stable_euler_step",
-         lambda car: right_largest_stable_step(car) / 2.0, "factor 2"),
-        ("integrate.largest_stable_euler_step",
-         lambda car: 1000.0 * right_largest_stable_step(car), "milliseconds"),
+        (
+            "integrate.largest_stable_euler_step",
+            lambda car: float(np.min(2.0 / np.abs(np.linalg.eigvals(car.state_space().A)))),
+            "real eigenvalue only",
+        ),
+        (
+            "integrate.largest_stable_euler_step",
+            lambda car: right_largest_stable_step(car) / 2.0,
+            "factor 2",
+        ),
+        (
+            "integrate.largest_stable_euler_step",
+            lambda car: 1000.0 * right_largest_stable_step(car),
+            "milliseconds",
+        ),
         ("integrate.observed_order", lambda h, e: right_observed_order(e, h), "axes are swapped"),
         ("integrate.observed_order", lambda h, e: -right_observed_order(h, e), "sign"),
-        ("integrate.observed_order",
-         lambda h, e: float(np.log(e[-1] / e[0]) / np.log(h[-1] / h[0])), "first and last"),
+        (
+            "integrate.observed_order",
+            lambda h, e: float(np.log(e[-1] / e[0]) / np.log(h[-1] / h[0])),
+            "first and last",
+        ),
     ],
 )
 def test_usual_mistakes_get_their_hint(name, wrong, hint):

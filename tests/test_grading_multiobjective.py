@@ -39,8 +39,9 @@ def right_fronts(F):
     return fronts
 
 
-def right_crowding(F, boundary=np.inf, normalize=True, average=False, one_sided=False,
-                   row_order=False):
+def right_crowding(
+    F, boundary=np.inf, normalize=True, average=False, one_sided=False, row_order=False
+):
     F = np.asarray(F, dtype=float)
     n, n_obj = F.shape
     distance = np.zeros(n)
@@ -110,8 +111,10 @@ hint_of = feedback
         (lambda a, b: all(x < y for x, y in zip(a, b)), "too strict"),
         (lambda a, b: right_dominates(b, a), "maximized"),
         (lambda a, b: all(x <= y for x, y in zip(a, b)), "weak dominance"),
-        (lambda a, b: all(x >= y for x, y in zip(a, b)) and any(x > y for x, y in zip(a, b)),
-         "maximized"),
+        (
+            lambda a, b: all(x >= y for x, y in zip(a, b)) and any(x > y for x, y in zip(a, b)),
+            "maximized",
+        ),
     ],
 )
 def test_dominance_mistakes(wrong, hint):
@@ -204,10 +207,14 @@ def position_not_index(rank, crowding, i, j):
     ("wrong", "hint"),
     [
         (crowding_before_rank, "Compare the fronts first"),
-        (lambda rank, crowding, i, j: right_winner(-np.asarray(rank), crowding, i, j),
-         "smaller rank wins"),
-        (lambda rank, crowding, i, j: right_winner(rank, -np.asarray(crowding), i, j),
-         "LARGER crowding distance"),
+        (
+            lambda rank, crowding, i, j: right_winner(-np.asarray(rank), crowding, i, j),
+            "smaller rank wins",
+        ),
+        (
+            lambda rank, crowding, i, j: right_winner(rank, -np.asarray(crowding), i, j),
+            "LARGER crowding distance",
+        ),
         (tie_to_second, "complete tie"),
         (position_not_index, "not 0 or 1"),
     ],
@@ -280,8 +287,7 @@ def sweep(F, ref, sort=True, running_minimum=True, last_slab=True, drop_outside=
 @pytest.mark.parametrize(
     ("wrong", "hint"),
     [
-        (lambda F, ref: sum(max(ref[0] - f1, 0) * max(ref[1] - f2, 0) for f1, f2 in F),
-         "overlap"),
+        (lambda F, ref: sum(max(ref[0] - f1, 0) * max(ref[1] - f2, 0) for f1, f2 in F), "overlap"),
         (lambda F, ref: sweep(F, ref, sort=False), "Sort the points by f1"),
         (lambda F, ref: sweep(F, ref, sort=False, running_minimum=False), "Sort the points by f1"),
         (lambda F, ref: sweep(F, ref, drop_outside=False), "do not dominate the reference point"),
@@ -301,5 +307,6 @@ def test_reference_values_agree_with_the_independent_answers():
             if name == "multiobjective.non_dominated_fronts":
                 assert [list(front) for front in case.expected] == got
             else:
-                np.testing.assert_allclose(np.asarray(got, dtype=float),
-                                           np.asarray(case.expected, dtype=float), rtol=1e-12)
+                np.testing.assert_allclose(
+                    np.asarray(got, dtype=float), np.asarray(case.expected, dtype=float), rtol=1e-12
+                )

@@ -21,13 +21,18 @@ def strict_checks(monkeypatch):
 def right_beating(F, f_car, rule="dominates"):
     F, f_car = np.asarray(F), np.asarray(f_car)
     no_worse, better = np.all(F <= f_car, axis=1), np.any(F < f_car, axis=1)
-    rows = {"dominates": no_worse & better, "any": better, "all strict": np.all(F < f_car, axis=1),
-            "car dominates": np.all(F >= f_car, axis=1) & np.any(F > f_car, axis=1)}[rule]
+    rows = {
+        "dominates": no_worse & better,
+        "any": better,
+        "all strict": np.all(F < f_car, axis=1),
+        "car dominates": np.all(F >= f_car, axis=1) & np.any(F > f_car, axis=1),
+    }[rule]
     return [i for i in range(len(F)) if rows[i]]
 
 
-def right_bounds(car, swap=False, omega=2 * np.pi, two=2.0, upper_spring="stiff", transpose=False,
-                 masses=None):
+def right_bounds(
+    car, swap=False, omega=2 * np.pi, two=2.0, upper_spring="stiff", transpose=False, masses=None
+):
     front = car.ms * car.b / (car.a + car.b)
     rear = car.ms * car.a / (car.a + car.b)
     if masses is not None:
@@ -44,8 +49,9 @@ def right_bounds(car, swap=False, omega=2 * np.pi, two=2.0, upper_spring="stiff"
     return bounds.T if transpose else bounds
 
 
-def right_knee(F, normalize=True, subtract=True, pick=np.argmin, guard=True, plus_one=0,
-               metric="euclid"):
+def right_knee(
+    F, normalize=True, subtract=True, pick=np.argmin, guard=True, plus_one=0, metric="euclid"
+):
     F = np.asarray(F, dtype=float)
     if normalize:
         low, high = F.min(axis=0), F.max(axis=0)
@@ -212,7 +218,9 @@ def test_results_file_mistakes_get_their_hints(wrong, hint):
     ],
 )
 def test_travel_limit_mistakes_get_their_hints(rule, hint):
-    assert hint in hint_of("optimizing.best_within_limit", lambda F, limit: right_best(F, limit, rule))
+    assert hint in hint_of(
+        "optimizing.best_within_limit", lambda F, limit: right_best(F, limit, rule)
+    )
 
 
 def test_the_results_file_task_reads_what_the_command_line_writes(tmp_path):
@@ -220,8 +228,23 @@ def test_the_results_file_task_reads_what_the_command_line_writes(tmp_path):
     from suspension import cli, results
 
     output = tmp_path / "run.txt"
-    assert cli.main(["optimize", "--pop-size", "8", "--generations", "3", "--seed", "1",
-                     "--no-progress", "--output", str(output)]) == 0
+    assert (
+        cli.main(
+            [
+                "optimize",
+                "--pop-size",
+                "8",
+                "--generations",
+                "3",
+                "--seed",
+                "1",
+                "--no-progress",
+                "--output",
+                str(output),
+            ]
+        )
+        == 0
+    )
     generation, F, X = right_read_results(output.read_text())
     fronts, _, _ = results.read_text(output)
     assert np.array_equal(generation, np.concatenate([[f.generation] * len(f.F) for f in fronts]))
@@ -235,7 +258,11 @@ def test_a_ragged_answer_gets_feedback_not_a_traceback():
     def per_generation(text):
         generation, F, X = right_read_results(text)
         numbers = sorted(set(generation.tolist()))
-        return (numbers, [F[generation == g] for g in numbers], [X[generation == g] for g in numbers])
+        return (
+            numbers,
+            [F[generation == g] for g in numbers],
+            [X[generation == g] for g in numbers],
+        )
 
     message = hint_of("optimizing.read_results", per_generation)
     assert "not one array" in message and "expected:" in message

@@ -1,4 +1,4 @@
-"""The autograded tasks of Chapter 3: right answers pass, stubs are "not done", mistakes get hints."""
+"""The autograded tasks of Chapter 3: right answers pass, stubs are "not done", mistakes, hints."""
 
 import numpy as np
 import pytest

@@ -13,8 +13,7 @@ import time
 import numpy as np
 import pytest
 
-from suspension.grading import NOT_DONE, check
-from suspension.grading import _core
+from suspension.grading import NOT_DONE, _core, check
 
 RIGHT = {}  # no tasks of its own (see test_grading_tasks.py)
 
@@ -130,8 +129,7 @@ def test_the_expected_value_is_not_on_the_callers_frame():
     def cheat(*args):
         return inspect.currentframe().f_back.f_locals["case"].expected
 
-    for name in ("quarter_car.natural_frequencies", "multiobjective.dominates",
-                 "optimizing.knee"):
+    for name in ("quarter_car.natural_frequencies", "multiobjective.dominates", "optimizing.knee"):
         message = message_of(name, cheat)
         assert "raised KeyError" in message or "is not right" in message, message
 
@@ -251,12 +249,14 @@ def test_answers_that_print_alike_show_the_digits_that_differ():
 
 def test_a_matrix_answer_shows_only_the_entries_that_differ():
     def stiffness(a, b, k1, k2, k3, k4):
-        K = np.array([
-            [k3 + k4, a * k3 - b * k4, -k3, -k4],
-            [a * k3 - b * k4, a**2 * k3 + b**2 * k4, -a * k3, b * k4],
-            [-k3, -a * k3, k3 + k1, 0.0],
-            [-k4, b * k4, 0.0, k4 + k2],
-        ])
+        K = np.array(
+            [
+                [k3 + k4, a * k3 - b * k4, -k3, -k4],
+                [a * k3 - b * k4, a**2 * k3 + b**2 * k4, -a * k3, b * k4],
+                [-k3, -a * k3, k3 + k1, 0.0],
+                [-k4, b * k4, 0.0, k4 + k2],
+            ]
+        )
         K[2, 2] = k3  # forgot the front tyre
         return K
 

@@ -12,8 +12,11 @@ import pytest
 from suspension.grading import NOT_DONE, check, task_names
 from suspension.grading._core import _REGISTRY
 
-TOPICS = sorted(path.stem for path in Path(__file__).parent.glob("test_grading_*.py")
-                if path.stem != "test_grading_tasks")
+TOPICS = sorted(
+    path.stem
+    for path in Path(__file__).parent.glob("test_grading_*.py")
+    if path.stem != "test_grading_tasks"
+)
 RIGHT = {}
 for topic in TOPICS:
     RIGHT.update(importlib.import_module(topic).RIGHT)

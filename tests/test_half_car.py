@@ -9,9 +9,9 @@ import numpy as np
 import pytest
 import scipy.linalg
 
-from suspension.half_car import DESIGN_PARAMETERS, HALF_CAR_OUTPUTS, HalfCar
-from suspension.vehicle import check_designs
+from suspension.half_car import HALF_CAR_OUTPUTS, HalfCar
 from suspension.quarter_car import QuarterCar
+from suspension.vehicle import check_designs
 
 RIGID_TYRE = 1e12  # N/m: wheels that follow the road exactly
 
@@ -208,7 +208,9 @@ def test_wheelbase_delay():
     no_delay = car.frequency_response(f, velocity=v, output="pitch", wheelbase_delay=False)
     np.testing.assert_allclose(no_delay, in_phase)
     np.testing.assert_allclose(car.frequency_response(f, velocity=None, output="pitch"), in_phase)
-    np.testing.assert_allclose(car.frequency_response(f, velocity=math.inf, output="pitch"), in_phase)
+    np.testing.assert_allclose(
+        car.frequency_response(f, velocity=math.inf, output="pitch"), in_phase
+    )
     # A delay of exactly one period is no delay at all.
     f1 = np.array([1.0 / tau, 2.0 / tau])
     np.testing.assert_allclose(
@@ -248,8 +250,12 @@ def test_decoupled_axle_responses_equal_quarter_car_responses():
     f = np.linspace(0.1, 30.0, 300)
     H = car.frequency_response_matrix(f)
     out = {name: H[:, i, :] for i, name in enumerate(HALF_CAR_OUTPUTS)}
-    np.testing.assert_allclose(out["travel_front"][:, 0], front.frequency_response(f, output="travel"))
-    np.testing.assert_allclose(out["travel_rear"][:, 1], rear.frequency_response(f, output="travel"))
+    np.testing.assert_allclose(
+        out["travel_front"][:, 0], front.frequency_response(f, output="travel")
+    )
+    np.testing.assert_allclose(
+        out["travel_rear"][:, 1], rear.frequency_response(f, output="travel")
+    )
     np.testing.assert_allclose(out["travel_front"][:, 1], 0.0, atol=1e-12)
     tire_front = front.frequency_response(f, output="tire_force")
     tire_rear = rear.frequency_response(f, output="tire_force")

@@ -55,8 +55,15 @@ def test_an_overdamped_mode_is_two_first_order_modes():
 
 def test_frequency_response_is_the_transmissibility_of_the_closed_form():
     A, B = second_order_to_state_space(M, C, K, F)
-    system = StateSpace(A=A, B=B, C=np.array([[1.0, 0.0]]), D=np.zeros((1, 1)),
-                        states=("z", "z_dot"), inputs=("q",), outputs=("z",))
+    system = StateSpace(
+        A=A,
+        B=B,
+        C=np.array([[1.0, 0.0]]),
+        D=np.zeros((1, 1)),
+        states=("z", "z_dot"),
+        inputs=("q",),
+        outputs=("z",),
+    )
     f = np.array([0.0, 1.0, 3.18, 10.0, 50.0])
     w = 2 * np.pi * f
     expected = k / (k - m * w**2 + 1j * c * w)
@@ -66,8 +73,15 @@ def test_frequency_response_is_the_transmissibility_of_the_closed_form():
 
 
 def test_output_index_names_the_outputs():
-    system = StateSpace(A=np.zeros((1, 1)), B=np.zeros((1, 1)), C=np.zeros((2, 1)),
-                        D=np.zeros((2, 1)), states=("x",), inputs=("u",), outputs=("a", "b"))
+    system = StateSpace(
+        A=np.zeros((1, 1)),
+        B=np.zeros((1, 1)),
+        C=np.zeros((2, 1)),
+        D=np.zeros((2, 1)),
+        states=("x",),
+        inputs=("u",),
+        outputs=("a", "b"),
+    )
     assert system.output_index("b") == 1
     with pytest.raises(ValueError, match=r"output must be one of \['a', 'b'\], got 'c'"):
         system.output_index("c")

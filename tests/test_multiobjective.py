@@ -16,6 +16,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from hypothesis.extra import numpy as hnp
 
+from suspension import multiobjective as mo
 from suspension.multiobjective import (
     NSGA2Result,
     binary_tournament,
@@ -46,7 +47,6 @@ from suspension.multiobjective import (
     sbx_spread_factor,
     tournament,
 )
-from suspension import multiobjective as mo
 from suspension.zdt import ZDT1, ZDT4
 
 FAST = settings(max_examples=60, deadline=None)
@@ -329,8 +329,9 @@ def test_new_unique_rows_with_equal_sums_and_many_copies():
     pool = rng.integers(0, 3, (12, 4)).astype(float)  # few distinct rows, many equal sums
     existing, candidates = pool[rng.integers(0, 12, 30)], pool[rng.integers(0, 12, 40)]
     rows = np.vstack([existing, candidates])
-    first_copy = [not any(np.array_equal(rows[j], rows[i]) for j in range(i)) for i in
-                  range(len(rows))]
+    first_copy = [
+        not any(np.array_equal(rows[j], rows[i]) for j in range(i)) for i in range(len(rows))
+    ]
     np.testing.assert_array_equal(new_unique_rows(candidates, existing), first_copy[30:])
     swapped = np.array([[1.0, 2.0], [2.0, 1.0], [1.0, 2.0]])  # equal sums, two distinct rows
     np.testing.assert_array_equal(new_unique_rows(swapped), [True, True, False])

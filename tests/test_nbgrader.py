@@ -34,12 +34,19 @@ CHAPTERS = ("01_quarter_car", "06_nsga2")
 
 
 def run_nbgrader(course, *arguments):
-    environment = {key: value for key, value in os.environ.items()
-                   if key not in ("SUSPENSION_STRICT_CHECKS", "NBGRADER_EXECUTION")}
+    environment = {
+        key: value
+        for key, value in os.environ.items()
+        if key not in ("SUSPENSION_STRICT_CHECKS", "NBGRADER_EXECUTION")
+    }
     environment["PATH"] = f"{Path(sys.executable).parent}{os.pathsep}{environment['PATH']}"
     completed = subprocess.run(
-        [sys.executable, "-m", "nbgrader", *arguments, "--force"], cwd=course, env=environment,
-        capture_output=True, text=True, timeout=600,
+        [sys.executable, "-m", "nbgrader", *arguments, "--force"],
+        cwd=course,
+        env=environment,
+        capture_output=True,
+        text=True,
+        timeout=600,
     )
     assert completed.returncode == 0, completed.stdout + completed.stderr
     return completed.stdout + completed.stderr
@@ -53,15 +60,19 @@ def solution_sources(course):
         for cell in notebook.cells:
             if cell.metadata.get("nbgrader", {}).get("solution"):
                 answers[cell.metadata["nbgrader"]["grade_id"]] = "\n".join(
-                    line for line in cell.source.splitlines()
-                    if line.strip() not in ("### BEGIN SOLUTION", "### END SOLUTION"))
+                    line
+                    for line in cell.source.splitlines()
+                    if line.strip() not in ("### BEGIN SOLUTION", "### END SOLUTION")
+                )
     return answers
 
 
 def visible_only_mass_and_stiffness():
     """An answer that hard-codes the visible cases: right there, wrong on any other car."""
-    table = {case.args: tuple(m.tolist() for m in case.expected)
-             for case in _REGISTRY["quarter_car.mass_and_stiffness"].cases()}
+    table = {
+        case.args: tuple(m.tolist() for m in case.expected)
+        for case in _REGISTRY["quarter_car.mass_and_stiffness"].cases()
+    }
     return f"""def mass_and_stiffness(ms, mu, ks, kt):
     known = {table!r}
     M, K = known.get((ms, mu, ks, kt), ([[0.0, 0.0], [0.0, 0.0]], [[0.0, 0.0], [0.0, 0.0]]))
@@ -116,8 +127,10 @@ def submit(course, student, answer_of):
 
 def scores(course):
     with Gradebook(f"sqlite:///{course / 'gradebook.db'}") as gradebook:
-        return {student: gradebook.find_submission(ASSIGNMENT, student).score
-                for student in ("right", "wrong", "cheat")}
+        return {
+            student: gradebook.find_submission(ASSIGNMENT, student).score
+            for student in ("right", "wrong", "cheat")
+        }
 
 
 def test_nbgrader_round_trip_gives_the_expected_scores(tmp_path):
@@ -125,8 +138,10 @@ def test_nbgrader_round_trip_gives_the_expected_scores(tmp_path):
     write_nbgrader_course(ROOT / "solutions", course)
     (course / "source" / ASSIGNMENT).mkdir()
     for chapter in CHAPTERS:
-        shutil.move(course / "source" / chapter / f"{chapter}.ipynb",
-                    course / "source" / ASSIGNMENT / f"{chapter}.ipynb")
+        shutil.move(
+            course / "source" / chapter / f"{chapter}.ipynb",
+            course / "source" / ASSIGNMENT / f"{chapter}.ipynb",
+        )
     run_nbgrader(course, "generate_assignment", ASSIGNMENT)
 
     for chapter in CHAPTERS:
@@ -139,17 +154,33 @@ def test_nbgrader_round_trip_gives_the_expected_scores(tmp_path):
     submit(course, "right", lambda grade_id, stub, first: answers[grade_id])
     wrong = dict(WRONG, mass_and_stiffness=visible_only_mass_and_stiffness())
     submit(course, "wrong", lambda grade_id, stub, first: wrong.get(grade_id, answers[grade_id]))
-    submit(course, "cheat", lambda grade_id, stub, first: (
-        (CHEAT_HEADER if first else "") + stub.replace(
-            "    # YOUR CODE HERE\n    raise NotImplementedError()", "    return peek()")))
+    submit(
+        course,
+        "cheat",
+        lambda grade_id, stub, first: (
+            (CHEAT_HEADER if first else "")
+            + stub.replace(
+                "    # YOUR CODE HERE\n    raise NotImplementedError()", "    return peek()"
+            )
+        ),
+    )
 
     run_nbgrader(course, "autograde", ASSIGNMENT)
     assert scores(course) == {"right": 10.0, "wrong": 5.0, "cheat": 0.0}
 
     with Gradebook(f"sqlite:///{course / 'gradebook.db'}") as gradebook:
         submission = gradebook.find_submission(ASSIGNMENT, "wrong")
-        lost = sorted(grade.name for notebook in submission.notebooks for grade in notebook.grades
-                      if grade.max_score and grade.score == 0)
+        lost = sorted(
+            grade.name
+            for notebook in submission.notebooks
+            for grade in notebook.grades
+            if grade.max_score and grade.score == 0
+        )
     # the sort calls the student's dominates, so the wrong dominance costs it too
-    assert lost == ["check_dominates", "check_mass_and_stiffness", "check_natural_frequencies",
-                    "check_non_dominated_fronts", "check_tournament_winner"]
+    assert lost == [
+        "check_dominates",
+        "check_mass_and_stiffness",
+        "check_natural_frequencies",
+        "check_non_dominated_fronts",
+        "check_tournament_winner",
+    ]

@@ -21,14 +21,22 @@ def test_counts_lines_and_asserts_by_how_the_book_shows_them(tmp_path):
     cells = [
         nbformat.v4.new_markdown_cell("assert nothing here"),
         nbformat.v4.new_code_cell("x = 1\n\nfor i in range(3):\n    assert i < 3\nassert x == 1"),
-        nbformat.v4.new_code_cell("%matplotlib inline\nassert x", metadata={"tags": ["remove-cell"]}),
+        nbformat.v4.new_code_cell(
+            "%matplotlib inline\nassert x", metadata={"tags": ["remove-cell"]}
+        ),
         nbformat.v4.new_code_cell("y = 2\nprint(y)", metadata={"tags": ["hide-input"]}),
     ]
     path = tmp_path / "probe.ipynb"
     path.write_text(json.dumps(nbformat.v4.new_notebook(cells=cells)), encoding="utf-8")
     stats = load("notebook_stats").notebook_stats(path)
-    assert stats == {"lines_visible": 4, "lines_folded": 2, "lines_removed": 2,
-                     "asserts_visible": 2, "asserts_folded": 0, "asserts_removed": 1}
+    assert stats == {
+        "lines_visible": 4,
+        "lines_folded": 2,
+        "lines_removed": 2,
+        "asserts_visible": 2,
+        "asserts_folded": 0,
+        "asserts_removed": 1,
+    }
 
 
 def test_no_visible_chapter_cell_is_only_checks():

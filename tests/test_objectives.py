@@ -33,8 +33,14 @@ def test_columns_are_the_rms_responses_of_each_design():
 
 def test_a_time_domain_method_gives_the_rms_of_the_run():
     options = dict(duration=3.0, dt=0.005, start=1.0)
-    F = objective_matrix(DESIGNS, HalfCar(), ROAD, method="exact",
-                         objectives=("body_acceleration", "body_acceleration_wk"), **options)
+    F = objective_matrix(
+        DESIGNS,
+        HalfCar(),
+        ROAD,
+        method="exact",
+        objectives=("body_acceleration", "body_acceleration_wk"),
+        **options,
+    )
     run = simulate(HalfCar(), ROAD, None, 3.0, 0.005, method="exact", designs=DESIGNS)
     rms = run.rms(1.0)
     np.testing.assert_allclose(F[:, 0], rms["body_acceleration"], rtol=1e-14)
@@ -47,10 +53,18 @@ def test_any_vehicle_and_any_parameters():
     tyres = objective_matrix([[150_000.0, 250_000.0]], HalfCar(), ROAD, parameters=("k1", "k2"))
     single = rms_response(HalfCar(k1=150_000.0, k2=250_000.0), ROAD)
     np.testing.assert_allclose(tyres[0], [single[name] for name in PAPER_OBJECTIVES], rtol=1e-12)
-    seat = objective_matrix([[40_000.0, 800.0]], SeatedHalfCar(), ROAD,
-                            objectives=("seat_acceleration_wk",), parameters=("k_seat", "c_seat"))
-    expected = rms_response(SeatedHalfCar(k_seat=40_000.0, c_seat=800.0), ROAD,
-                            weighting={"w": ("seat_acceleration", WK)})["w"]
+    seat = objective_matrix(
+        [[40_000.0, 800.0]],
+        SeatedHalfCar(),
+        ROAD,
+        objectives=("seat_acceleration_wk",),
+        parameters=("k_seat", "c_seat"),
+    )
+    expected = rms_response(
+        SeatedHalfCar(k_seat=40_000.0, c_seat=800.0),
+        ROAD,
+        weighting={"w": ("seat_acceleration", WK)},
+    )["w"]
     assert seat[0, 0] == pytest.approx(expected, rel=1e-12)
 
 
@@ -69,10 +83,16 @@ def test_available_objectives_and_units():
         (lambda: check_objectives(("travel_front", "travel_front")), "must not repeat"),
         (lambda: objective_matrix(DESIGNS, road=ROAD, method="euler"), "method must be one of"),
         (lambda: objective_matrix(DESIGNS), "road is required"),
-        (lambda: objective_matrix(DESIGNS, road=ROAD, objectives=("seat_acceleration",)),
-         "objectives must be chosen from"),
-        (lambda: objective_matrix(DESIGNS, road=ROAD, method="exact", dt=0.05,
-                                  objectives=("body_acceleration_wk",)), "dt must be below 0.04"),
+        (
+            lambda: objective_matrix(DESIGNS, road=ROAD, objectives=("seat_acceleration",)),
+            "objectives must be chosen from",
+        ),
+        (
+            lambda: objective_matrix(
+                DESIGNS, road=ROAD, method="exact", dt=0.05, objectives=("body_acceleration_wk",)
+            ),
+            "dt must be below 0.04",
+        ),
     ],
 )
 def test_bad_input(call, message):

@@ -12,28 +12,45 @@ Two layers, both in a real headless Chromium, offline:
 
 from __future__ import annotations
 
-import json
 import math
 import os
 from pathlib import Path
 
 import numpy as np
 import pytest
+from conftest import chromium_path
 
 import suspension
-from conftest import chromium_path
 from suspension import comfort
 from suspension.objectives import WK_WEIGHTING
 from suspension.widgets import Panel, control, panels
 
 ROOT = Path(__file__).resolve().parents[1]
 RTOL = 1e-9
-ARGS = ["--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
-        "--disable-background-networking", "--disable-component-update", "--disable-sync",
-        "--allow-file-access-from-files"]
-EXPORTS = ("formMatrices", "frequencyResponse", "parsevalRms", "synthesize", "sampleRms",
-           "naturalFrequencies", "sectionsGain", "computePanel", "comfortBands", "eigenvalues",
-           "stateMatrix", "dampedModes")
+ARGS = [
+    "--no-sandbox",
+    "--disable-gpu",
+    "--disable-quic",
+    "--no-first-run",
+    "--disable-background-networking",
+    "--disable-component-update",
+    "--disable-sync",
+    "--allow-file-access-from-files",
+]
+EXPORTS = (
+    "formMatrices",
+    "frequencyResponse",
+    "parsevalRms",
+    "synthesize",
+    "sampleRms",
+    "naturalFrequencies",
+    "sectionsGain",
+    "computePanel",
+    "comfortBands",
+    "eigenvalues",
+    "stateMatrix",
+    "dampedModes",
+)
 
 
 def browser_or_skip():
@@ -77,12 +94,16 @@ def close(got, expected, rtol=RTOL):
     got, expected = np.asarray(got, float), np.asarray(expected, float)
     assert got.shape == expected.shape
     assert np.allclose(got, expected, rtol=rtol, atol=0.0), np.max(
-        np.abs(got - expected) / np.abs(expected))
+        np.abs(got - expected) / np.abs(expected)
+    )
 
 
 CAR = suspension.HalfCar()
-DESIGNS = [(18_000.0, 22_000.0, 1_600.0, 1_500.0), (40_000.0, 9_000.0, 5_200.0, 300.0),
-           (8_000.0, 60_000.0, 100.0, 6_000.0)]
+DESIGNS = [
+    (18_000.0, 22_000.0, 1_600.0, 1_500.0),
+    (40_000.0, 9_000.0, 5_200.0, 300.0),
+    (8_000.0, 60_000.0, 100.0, 6_000.0),
+]
 FREQUENCIES = np.linspace(0.1, 30.0, 1000)
 
 
@@ -91,8 +112,10 @@ def run(page, script, *arguments):
 
 
 def half_car_spec(velocity=20.0):
-    controls = [control(name, name, 100.0, 100_000.0, 100.0, getattr(CAR, name))
-                for name in ("k3", "k4", "c1", "c2")]
+    controls = [
+        control(name, name, 100.0, 100_000.0, 100.0, getattr(CAR, name))
+        for name in ("k3", "k4", "c1", "c2")
+    ]
     return panels.half_car_panel(CAR, FREQUENCIES, velocity, controls).spec
 
 
@@ -100,14 +123,23 @@ def half_car_spec(velocity=20.0):
 def test_frequency_response_matches_batched_frequency_response(module_page, design):
     spec = half_car_spec()
     named = dict(zip(("k3", "k4", "c1", "c2"), design))
-    result = run(module_page, """
+    result = run(
+        module_page,
+        """
         const r = P.computePanel(spec, design);
         return {modes: r.views[0].frequencies,
                 magnitude: r.views[1].magnitude.map(a => Array.from(a))};
-    """, spec, named)
+    """,
+        spec,
+        named,
+    )
     reference = suspension.batched_frequency_response(
-        CAR, FREQUENCIES, 20.0, designs=[design],
-        outputs=[o["name"] for o in spec["views"][1]["outputs"]])
+        CAR,
+        FREQUENCIES,
+        20.0,
+        designs=[design],
+        outputs=[o["name"] for o in spec["views"][1]["outputs"]],
+    )
     for got, name in zip(result["magnitude"], reference):
         close(got, np.abs(reference[name][0]))
     close(result["modes"], CAR.replace(**named).natural_frequencies())
@@ -130,20 +162,25 @@ DAMPED_CASES = [
 @pytest.mark.parametrize("car, near_critical", DAMPED_CASES)
 def test_damped_modes_match_the_package(module_page, car, near_critical):
     M, C, K, _ = car.matrices()
-    got = run(module_page, """
+    got = run(
+        module_page,
+        """
         const [M, C, K] = spec;
         return {A: P.stateMatrix(M, C, K), modes: P.dampedModes(M, C, K)};
-    """, [M.tolist(), C.tolist(), K.tolist()], None)
+    """,
+        [M.tolist(), C.tolist(), K.tolist()],
+        None,
+    )
     A = car.state_space().A
     assert np.allclose(got["A"], A, rtol=1e-12, atol=1e-12 * np.abs(A).max())
     frequencies, ratios = suspension.linear.damped_modes(A)
     close(got["modes"]["ratios"], car.damping_ratios())
     close(got["modes"]["ratios"], ratios)
     close(got["modes"]["frequencies"], frequencies)
-    if near_critical:   # the case is what it says: one mode just below critical damping
+    if near_critical:  # the case is what it says: one mode just below critical damping
         low, high = near_critical
         assert np.any((ratios > low) & (ratios < high)), ratios
-        assert np.any(ratios == 1.0), ratios   # and an overdamped mode: two real poles
+        assert np.any(ratios == 1.0), ratios  # and an overdamped mode: two real poles
 
 
 @pytest.mark.parametrize("n", [2, 5, 8, 10])
@@ -152,14 +189,19 @@ def test_eigenvalues_of_general_real_matrices(module_page, n):
     # badly scaled, as a state matrix is (stiffness / mass ~ 1e5 beside the identity's ones)
     scale = 10.0 ** rng.uniform(-3, 3, n)
     A = rng.standard_normal((n, n)) * scale[:, None] / scale[None, :]
-    got = run(module_page, "const e = P.eigenvalues(spec); return [Array.from(e.re), "
-                           "Array.from(e.im)];", A.tolist(), None)
+    got = run(
+        module_page,
+        "const e = P.eigenvalues(spec); return [Array.from(e.re), Array.from(e.im)];",
+        A.tolist(),
+        None,
+    )
     values = np.array(got[0]) + 1j * np.array(got[1])
     expected = np.linalg.eigvals(A)
     size = np.abs(expected).max()
     # a complex pair is exactly conjugate in both, so sorting by (real, imaginary) pairs them up
-    assert np.allclose(np.sort_complex(values), np.sort_complex(expected), rtol=0,
-                       atol=1e-11 * size)
+    assert np.allclose(
+        np.sort_complex(values), np.sort_complex(expected), rtol=0, atol=1e-11 * size
+    )
     assert np.count_nonzero(values.imag == 0) == np.count_nonzero(expected.imag == 0)
 
 
@@ -167,13 +209,18 @@ def test_complex_response_real_and_imaginary_parts(module_page):
     spec = half_car_spec(velocity=13.0)
     vehicle = spec["vehicle"]
     outputs = list(CAR.outputs)
-    result = run(module_page, """
+    result = run(
+        module_page,
+        """
         const values = spec.vehicle.values.map((v, i) => v * (1 + 0.3 * i));
         const m = P.formMatrices(spec.vehicle, values);
         const r = P.frequencyResponse(m, spec.vehicle.input_offsets, 13.0, spec.f,
                                       spec.vehicle.outputs.map((_, i) => i));
         return {re: r.re.map(a => Array.from(a)), im: r.im.map(a => Array.from(a))};
-    """, dict(spec, f=FREQUENCIES.tolist()), None)
+    """,
+        dict(spec, f=FREQUENCIES.tolist()),
+        None,
+    )
     design = [v * (1 + 0.3 * i) for i, v in enumerate(vehicle["values"])]
     reference = suspension.batched_frequency_response(CAR, FREQUENCIES, 13.0, designs=[design])
     for r, name in enumerate(outputs):
@@ -184,8 +231,10 @@ def test_complex_response_real_and_imaginary_parts(module_page):
 
 
 def process_spec():
-    controls = [control(name, name, 0.0, 1e6, 0.1, getattr(CAR, name))
-                for name in ("k3", "k4", "c1", "c2", "ms", "m1", "m2", "k1", "k2")]
+    controls = [
+        control(name, name, 0.0, 1e6, 0.1, getattr(CAR, name))
+        for name in ("k3", "k4", "c1", "c2", "ms", "m1", "m2", "k1", "k2")
+    ]
     controls.append(control("speed", "speed", 5.0, 40.0, 1.0, 20.0))
     from suspension.widgets import choice
 
@@ -204,8 +253,9 @@ def process_reference(spec, changes):
     design = {c["name"]: c["value"] for c in spec["controls"]} | changes
     parameters = {name: design[name] for name in spec["vehicle"]["parameters"]}
     variant = CAR.replace(**parameters, Iy=0.81 * parameters["ms"])
-    road = suspension.RandomRoad(length=100.0, roughness=design["roughness"],
-                                 velocity=design["speed"], seed=2017)
+    road = suspension.RandomRoad(
+        length=100.0, roughness=design["roughness"], velocity=design["speed"], seed=2017
+    )
     names = ("body_acceleration", "travel_front", "travel_rear", "body_acceleration_wk")
     steady = suspension.rms_response(variant, road, outputs=names, weighting=WK_WEIGHTING)
     # the steady-state history, synthesized here from the package's frequency response
@@ -213,8 +263,10 @@ def process_reference(spec, changes):
     f = wavenumbers * design["speed"]
     H = suspension.batched_frequency_response(variant, f, design["speed"], outputs=names[:3])
     t = np.arange(1200) * 0.0025
-    histories = {name: (H[name][None, :] * phasors * np.exp(2j * np.pi * f * t[:, None]))
-                 .real.sum(axis=1) for name in names[:3]}
+    histories = {
+        name: (H[name][None, :] * phasors * np.exp(2j * np.pi * f * t[:, None])).real.sum(axis=1)
+        for name in names[:3]
+    }
     return design, steady, histories, t
 
 
@@ -222,11 +274,16 @@ def process_reference(spec, changes):
 def test_process_panel_matches_rms_response_and_steady_state(module_page, changes):
     spec = process_spec()
     design, steady, histories, t = process_reference(spec, changes)
-    result = run(module_page, """
+    result = run(
+        module_page,
+        """
         const r = P.computePanel(spec, design);
         return {h: r.views[0].histories.map(a => Array.from(a)), window: r.views[0].window,
                 steady: r.views[1].steady, comfort: r.views[1].comfort};
-    """, spec, design)
+    """,
+        spec,
+        design,
+    )
     names = ("body_acceleration", "travel_front", "travel_rear", "body_acceleration_wk")
     close(result["steady"], [steady[name] for name in names])
     for r, name in enumerate(names[:3]):
@@ -240,10 +297,15 @@ def test_process_panel_matches_rms_response_and_steady_state(module_page, change
 def test_weighting_sections_match_wk_transfer(module_page):
     f = np.logspace(-1, 2, 300)
     spec = process_spec()
-    got = run(module_page, """
+    got = run(
+        module_page,
+        """
         const g = P.sectionsGain(spec.weightings.wk, design);
         return [Array.from(g.re), Array.from(g.im)];
-    """, spec, f.tolist())
+    """,
+        spec,
+        f.tolist(),
+    )
     expected = comfort.wk_transfer(f)
     close(got[0], expected.real)
     close(got[1], expected.imag)
@@ -252,30 +314,42 @@ def test_weighting_sections_match_wk_transfer(module_page):
 def test_comfort_bands_follow_the_package(module_page):
     spec = process_spec()
     values = [0.0, 0.2, 0.315, 0.5, 0.55, 0.63, 0.9, 1.25, 2.0, 2.4, 7.0]
-    got = run(module_page, "return design.map(v => P.comfortBands(spec.comfort_scale, v)"
-                           ".map(b => b[2]));", spec, values)
+    got = run(
+        module_page,
+        "return design.map(v => P.comfortBands(spec.comfort_scale, v).map(b => b[2]));",
+        spec,
+        values,
+    )
     assert [tuple(g) for g in got] == [comfort.comfort_class(v) for v in values]
 
 
 def test_quarter_car_bump_is_the_steady_state_of_the_periodic_bump(module_page):
     car = suspension.QuarterCar()
     bump = suspension.BumpRoad(peak=0.05, length=1.0)
-    controls = [control("ms", "ms", 200.0, 500.0, 2.5, car.ms),
-                control("ks", "ks", 10_000.0, 60_000.0, 1_000.0, car.ks),
-                control("cs", "cs", 200.0, 6_000.0, 100.0, car.cs)]
+    controls = [
+        control("ms", "ms", 200.0, 500.0, 2.5, car.ms),
+        control("ks", "ks", 10_000.0, 60_000.0, 1_000.0, car.ks),
+        control("cs", "cs", 200.0, 6_000.0, 100.0, car.cs),
+    ]
     spec = panels.quarter_car_panel(car, np.logspace(-1, 1.6, 600), bump, 5.0, controls).spec
     design = {"ms": 400.0, "ks": 30_000.0, "cs": 2_500.0}
-    result = run(module_page, """
+    result = run(
+        module_page,
+        """
         const r = P.computePanel(spec, design);
         return {modes: r.views[0].frequencies, T: Array.from(r.views[1].magnitude[0]),
                 h: r.views[2].histories.map(a => Array.from(a))};
-    """, spec, design)
+    """,
+        spec,
+        design,
+    )
     variant = car.replace(**design)
     close(result["modes"], variant.natural_frequencies())
     close(result["T"], variant.transmissibility(np.logspace(-1, 1.6, 600)))
     # an independent check of the periodic approach: the response from rest (solve_ivp)
-    run_from_rest = suspension.simulate(variant, bump, 5.0, 3.0, 0.002, method="scipy",
-                                        rtol=1e-10, atol=1e-13, max_step=0.01)
+    run_from_rest = suspension.simulate(
+        variant, bump, 5.0, 3.0, 0.002, method="scipy", rtol=1e-10, atol=1e-13, max_step=0.01
+    )
     for got, name in zip(result["h"], ("body_displacement", "travel")):
         expected = run_from_rest[name]
         assert np.max(np.abs(np.array(got) - expected)) < 2e-3 * np.abs(expected).max()
@@ -315,9 +389,10 @@ def check_modes(root, car, digits):
         got, text = shown[f"mode-{i}"]
         assert math.isclose(got, value, rel_tol=RTOL), (i, got, value)
         assert text == f"{value:.{digit}f}", (text, value)
-    ratios = car.damping_ratios()   # computed in the browser from the state matrix
+    ratios = car.damping_ratios()  # computed in the browser from the state matrix
     assert sorted(k for k in shown if k.startswith("zeta-")) == sorted(
-        f"zeta-{i}" for i in range(ratios.size))
+        f"zeta-{i}" for i in range(ratios.size)
+    )
     for i, value in enumerate(ratios):
         got, text = shown[f"zeta-{i}"]
         assert math.isclose(got, value, rel_tol=RTOL), (i, got, value)
@@ -338,8 +413,12 @@ def check_half_car(root, design):
     names = [o["name"] for o in spec["outputs"]]
     assert len(spec["frequencies"]) == 1000
     reference = suspension.batched_frequency_response(
-        CAR, spec["frequencies"], spec["velocity"],
-        designs=[[design[k] for k in ("k3", "k4", "c1", "c2")]], outputs=names)
+        CAR,
+        spec["frequencies"],
+        spec["velocity"],
+        designs=[[design[k] for k in ("k3", "k4", "c1", "c2")]],
+        outputs=names,
+    )
     for got, name in zip(view_results(root)[1]["magnitude"], names):
         close(got, np.abs(reference[name][0]))
 
@@ -355,9 +434,11 @@ def check_quarter_car(root, design):
     road = root.evaluate("(root) => root.suspension.spec.roads.bump")
     bump = suspension.BumpRoad(peak=0.05, length=1.0)
     x = np.arange(40_000) * 0.005
-    h = sum(a * np.cos(2 * np.pi * n * x) - b * np.sin(2 * np.pi * n * x)
-            for n, a, b in zip(road["wavenumbers"], road["re"], road["im"]))
-    assert np.max(np.abs(h - bump.profile(x)[1])) < 1e-3 * 0.05   # the series is the bump
+    h = sum(
+        a * np.cos(2 * np.pi * n * x) - b * np.sin(2 * np.pi * n * x)
+        for n, a, b in zip(road["wavenumbers"], road["re"], road["im"])
+    )
+    assert np.max(np.abs(h - bump.profile(x)[1])) < 1e-3 * 0.05  # the series is the bump
     t0, dt, count = spec[2]["time"]
     t = t0 + dt * np.arange(count)
     f = np.array(road["wavenumbers"]) * spec[2]["velocity"]
@@ -386,16 +467,21 @@ def check_process(root, design):
     for o in outputs[:3]:
         got, _ = shown[f"window-{o['name']}"]
         after = t >= spec["views"][0]["window"]
-        assert math.isclose(got, np.sqrt(np.mean(histories[o["name"]][after] ** 2)),
-                            rel_tol=RTOL)
+        assert math.isclose(got, np.sqrt(np.mean(histories[o["name"]][after] ** 2)), rel_tol=RTOL)
     verdict = root.locator(".suspension-comfort").inner_text()
     assert verdict == " / ".join(comfort.comfort_class(steady["body_acceleration_wk"]))
 
 
 def check_road(root, design):
-    road = suspension.RandomRoad(length=250.0, step=0.05, roughness=design["roughness"],
-                                 min_wavelength=0.5, max_wavelength=50.0,
-                                 velocity=design["velocity"], seed=int(design["seed"]))
+    road = suspension.RandomRoad(
+        length=250.0,
+        step=0.05,
+        roughness=design["roughness"],
+        min_wavelength=0.5,
+        max_wavelength=50.0,
+        velocity=design["velocity"],
+        seed=int(design["seed"]),
+    )
     shown = displayed_numbers(root)
     assert shown["harmonics"][0] == len(road) and shown["harmonics"][1] == str(len(road))
     assert math.isclose(shown["rms"][0], road.rms_height, rel_tol=RTOL)
@@ -421,12 +507,22 @@ def operator_samples(eta_c, eta_m):
     n = 20_000
     rng = np.random.default_rng(0)
     a, b = np.full((n, 1), 15_000.0), np.full((n, 1), 25_000.0)
-    c1, c2 = mo.cross_sbx(a, b, [lower[0]], [upper[0]], rng, eta=eta_c, probability=1.0,
-                          variable_probability=1.0, exchange_probability=0.0)
+    c1, c2 = mo.cross_sbx(
+        a,
+        b,
+        [lower[0]],
+        [upper[0]],
+        rng,
+        eta=eta_c,
+        probability=1.0,
+        variable_probability=1.0,
+        exchange_probability=0.0,
+    )
     children = np.concatenate([c1[:, 0], c2[:, 0]])
     rng = np.random.default_rng(0)
-    mutated = mo.mutate_polynomial(np.full((n, 1), 1_000.0), [lower[2]], [upper[2]], rng,
-                                   eta=eta_m, variable_probability=1.0)[:, 0]
+    mutated = mo.mutate_polynomial(
+        np.full((n, 1), 1_000.0), [lower[2]], [upper[2]], rng, eta=eta_m, variable_probability=1.0
+    )[:, 0]
     return children, mutated
 
 
@@ -445,9 +541,11 @@ def check_operators(root, design):
 
 
 def check_front(root, design):
-    spec = root.evaluate("(root) => ({tables: root.suspension.spec.tables, "
-                         "F: root.suspension.spec.front.F, outputs: root.suspension.spec.views"
-                         ".find(v => v.type === 'rms').outputs})")
+    spec = root.evaluate(
+        "(root) => ({tables: root.suspension.spec.tables, "
+        "F: root.suspension.spec.front.F, outputs: root.suspension.spec.views"
+        ".find(v => v.type === 'rms').outputs})"
+    )
     index = int(design["solution"])
     x = [spec["tables"]["solution"][name][index] for name in ("k3", "k4", "c1", "c2")]
     road = suspension.RandomRoad(roughness="C", velocity=20.0, seed=0)
@@ -464,9 +562,13 @@ def check_front(root, design):
     assert verdict == " / ".join(comfort.comfort_class(steady["body_acceleration_wk"]))
     # the 3-D view follows the picker: its ring and its readout are the chosen design's
     assert root.locator(".suspension-front3d").evaluate("e => e.suspension.selected") == index
-    for k, (value, scale, digits) in enumerate([(steady["travel_front"], 1e3, 2),
-                                                (steady["travel_rear"], 1e3, 2),
-                                                (steady["body_acceleration"], 1.0, 3)]):
+    for k, (value, scale, digits) in enumerate(
+        [
+            (steady["travel_front"], 1e3, 2),
+            (steady["travel_rear"], 1e3, 2),
+            (steady["body_acceleration"], 1.0, 3),
+        ]
+    ):
         got, text = shown[f"front3d-{k}"]
         assert math.isclose(got, scale * value, rel_tol=RTOL), (k, got, scale * value)
         assert text == f"{scale * value:.{digits}f}"
@@ -537,7 +639,8 @@ def test_every_control_of_every_panel_updates_the_panel(book_html, browser, chap
                 design = panel_design(root)
                 assert design[name] != design_before[name], f"{chapter}: {name} did not move"
                 assert snapshot(page, root) != before, (
-                    f"{chapter}: moving {name} to {design[name]} left the panel unchanged")
+                    f"{chapter}: moving {name} to {design[name]} left the panel unchanged"
+                )
                 check(root, design)
         if chapter == "07_optimizing":
             click_on_the_front(page, root, check)
@@ -546,8 +649,7 @@ def test_every_control_of_every_panel_updates_the_panel(book_html, browser, chap
     external = [url for url in requests if not url.startswith(("file:", "data:", "blob:"))]
     assert not external, f"requests left for other hosts: {external}"
     assert not failed, f"{chapter}: files missing from the book: {failed}"
-    errors = [text for text in errors
-              if not text.startswith("Got invalid theme mode")]
+    errors = [text for text in errors if not text.startswith("Got invalid theme mode")]
     assert not errors, f"{chapter}: console errors {errors}"
 
 
@@ -608,7 +710,7 @@ def rotate_and_pick_in_3d(page, root, check):
         chosen = int(slider.input_value())
         assert view.evaluate(screen, chosen) == [x, y], (target, chosen)  # or one on top of it
         assert snapshot(page, root) != before, f"clicking design {target} in 3-D changed nothing"
-        check(root, panel_design(root))   # the readouts, 3-D one included, are the package's
+        check(root, panel_design(root))  # the readouts, 3-D one included, are the package's
     canvas.focus()
     chosen = int(slider.input_value())
     canvas.press("PageUp")
@@ -627,8 +729,11 @@ def test_design_is_a_trait_readable_and_settable_from_python():
     assert panel.car == CAR
     panel.design = {"k3": 25_000.0}
     assert panel.car == CAR.replace(k3=25_000.0)
-    with pytest.raises(ValueError, match=r"design\['k3'\] = 70000.0: allowed is a number in "
-                                         r"\[8000, 60000\]"):
+    with pytest.raises(
+        ValueError,
+        match=r"design\['k3'\] = 70000.0: allowed is a number in "
+        r"\[8000, 60000\]",
+    ):
         panel.design = {"k3": 70_000.0}
     with pytest.raises(ValueError, match="'k5' is not a control"):
         panel.design = {"k3": 25_000.0, "k5": 1.0}
@@ -712,18 +817,32 @@ def jupyterlab(tmp_path_factory):
 
     folder = tmp_path_factory.mktemp("lab")
     notebook = nbformat.v4.new_notebook()
-    notebook.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3",
-                                       "language": "python"}
+    notebook.metadata["kernelspec"] = {
+        "name": "python3",
+        "display_name": "Python 3",
+        "language": "python",
+    }
     notebook.cells = [nbformat.v4.new_code_cell(source) for source in LAB_CELLS]
     nbformat.write(notebook, folder / "panel.ipynb")
     port, token = free_port(), "suspension-test"
     lab = Path(sys.executable).with_name("jupyter-lab")
-    environment = dict(os.environ, PATH=f"{Path(sys.executable).parent}{os.pathsep}"
-                       f"{os.environ['PATH']}")
+    environment = dict(
+        os.environ, PATH=f"{Path(sys.executable).parent}{os.pathsep}{os.environ['PATH']}"
+    )
     server = subprocess.Popen(
-        [str(lab), "--no-browser", "--allow-root", f"--port={port}", "--ServerApp.ip=127.0.0.1",
-         f"--ServerApp.token={token}", f"--notebook-dir={folder}"],
-        stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, env=environment)
+        [
+            str(lab),
+            "--no-browser",
+            "--allow-root",
+            f"--port={port}",
+            "--ServerApp.ip=127.0.0.1",
+            f"--ServerApp.token={token}",
+            f"--notebook-dir={folder}",
+        ],
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
+        env=environment,
+    )
     url = f"http://127.0.0.1:{port}"
     try:
         for _ in range(120):
@@ -756,8 +875,7 @@ def test_the_panel_is_live_in_jupyterlab_and_shares_its_design(browser, jupyterl
     page.goto(jupyterlab, wait_until="load")
     page.wait_for_selector(".jp-Notebook .jp-Cell", timeout=60_000)
     # the kernel is up when the toolbar's execution indicator says idle
-    page.wait_for_selector(".jp-Notebook-ExecutionIndicator[data-status='idle']",
-                           timeout=120_000)
+    page.wait_for_selector(".jp-Notebook-ExecutionIndicator[data-status='idle']", timeout=120_000)
     cells = page.locator(".jp-Notebook .jp-Cell")
 
     def run(index):
@@ -766,11 +884,14 @@ def test_the_panel_is_live_in_jupyterlab_and_shares_its_design(browser, jupyterl
 
     root = page.locator(".suspension-panel")
     prompt = cells.nth(0).locator(".jp-InputPrompt")
-    for attempt in range(6):   # a run sent while the session still connects can be dropped
+    for attempt in range(6):  # a run sent while the session still connects can be dropped
         run(0)
         try:
-            page.wait_for_function("(e) => e.textContent.trim() !== '[ ]:'",
-                                   arg=prompt.element_handle(), timeout=15_000)
+            page.wait_for_function(
+                "(e) => e.textContent.trim() !== '[ ]:'",
+                arg=prompt.element_handle(),
+                timeout=15_000,
+            )
             break
         except Exception:
             continue
@@ -781,18 +902,22 @@ def test_the_panel_is_live_in_jupyterlab_and_shares_its_design(browser, jupyterl
         raise
     slider = root.locator("input[name=k3]")
     slider.focus()
-    slider.press("End")   # the browser computes: 60 000 N/m
+    slider.press("End")  # the browser computes: 60 000 N/m
     expected = CAR.replace(k3=60_000.0).natural_frequencies()
-    page.wait_for_function("() => document.querySelector('.suspension-number').textContent"
-                           f" === '{expected[0]:.2f}'", timeout=10_000)
-    run(1)   # Python reads the design and the browser's readout
+    page.wait_for_function(
+        f"() => document.querySelector('.suspension-number').textContent === '{expected[0]:.2f}'",
+        timeout=10_000,
+    )
+    run(1)  # Python reads the design and the browser's readout
     output = cells.nth(1).locator(".jp-OutputArea-output")
     output.first.wait_for(timeout=30_000)
     assert output.first.inner_text().strip() == f"design 60000 bounce {round(expected[0], 9)}"
-    run(2)   # Python sets the design: the slider moves and the panel recomputes
+    run(2)  # Python sets the design: the slider moves and the panel recomputes
     expected = CAR.replace(k3=40_000.0).natural_frequencies()
-    page.wait_for_function("() => document.querySelector('.suspension-number').textContent"
-                           f" === '{expected[0]:.2f}'", timeout=30_000)
+    page.wait_for_function(
+        f"() => document.querySelector('.suspension-number').textContent === '{expected[0]:.2f}'",
+        timeout=30_000,
+    )
     assert slider.input_value() == "40000"
     number = root.locator(".suspension-number").first
     assert math.isclose(float(number.get_attribute("data-value")), expected[0], rel_tol=RTOL)
@@ -800,7 +925,14 @@ def test_the_panel_is_live_in_jupyterlab_and_shares_its_design(browser, jupyterl
     # JupyterLab itself asks its server for optional settings and translations that may not
     # exist (404 on /api/ or /lab/api/ paths); the panel requests nothing.
     assert all("/api/" in url for url in missing), missing
-    errors = [text for text in errors if not (
-        missing and text.startswith("Failed to load resource: the server responded with a "
-                                    "status of 404"))]
+    errors = [
+        text
+        for text in errors
+        if not (
+            missing
+            and text.startswith(
+                "Failed to load resource: the server responded with a status of 404"
+            )
+        )
+    ]
     assert not errors, errors

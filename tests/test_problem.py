@@ -31,16 +31,18 @@ def test_frequency_and_exact_time_domain_objectives_agree_on_a_periodic_road():
     # one harmonic at 2 Hz: after 20 s of run-in the RMS over whole periods is the steady state
     road = HarmonicRoad([0.1], [0.01], [0.3])
     frequency = objective_matrix(DESIGNS, road=road, velocity=20.0)
-    exact = objective_matrix(DESIGNS, road=road, velocity=20.0, method="exact",
-                             duration=30.0, dt=0.0005, start=20.0)
+    exact = objective_matrix(
+        DESIGNS, road=road, velocity=20.0, method="exact", duration=30.0, dt=0.0005, start=20.0
+    )
     np.testing.assert_allclose(exact, frequency, rtol=2e-3)
 
 
 def test_weighted_acceleration_is_the_wk_weighted_sum_of_harmonics():
     road = HarmonicRoad([0.05, 0.2], [0.01, 0.002], [0.0, 1.0])
     car = HalfCar()
-    F = objective_matrix(car.design[None, :], car, road, 20.0,
-                         ("body_acceleration", "body_acceleration_wk"))
+    F = objective_matrix(
+        car.design[None, :], car, road, 20.0, ("body_acceleration", "body_acceleration_wk")
+    )
     f = np.array([0.05, 0.2]) * 20.0
     H = car.frequency_response(f, velocity=20.0, output="body_acceleration")
     expected = math.sqrt(np.sum(np.abs(H * road.amplitudes * wk_magnitude(f)) ** 2) / 2)

@@ -74,11 +74,17 @@ def test_frequency_response_matches_direct_solve_and_scipy_freqresp():
         z = np.linalg.solve(K - w**2 * M + 1j * w * C, F[:, 0])
         assert car.frequency_response(f[index], output="body_displacement") == pytest.approx(z[0])
         assert car.frequency_response(f[index], output="travel") == pytest.approx(z[0] - z[1])
-        assert car.frequency_response(f[index], output="body_acceleration") == pytest.approx(-(w**2) * z[0])
-        assert car.frequency_response(f[index], output="tire_force") == pytest.approx(car.kt * (1 - z[1]))
+        assert car.frequency_response(f[index], output="body_acceleration") == pytest.approx(
+            -(w**2) * z[0]
+        )
+        assert car.frequency_response(f[index], output="tire_force") == pytest.approx(
+            car.kt * (1 - z[1])
+        )
     system = car.state_space()
     row = system.outputs.index("body_displacement")
-    _, h = scipy.signal.freqresp((system.A, system.B, system.C[row : row + 1], system.D[row : row + 1]), omega)
+    _, h = scipy.signal.freqresp(
+        (system.A, system.B, system.C[row : row + 1], system.D[row : row + 1]), omega
+    )
     np.testing.assert_allclose(car.frequency_response(f, output="body_displacement"), h, rtol=1e-10)
 
 

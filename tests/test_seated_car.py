@@ -25,30 +25,42 @@ def hessian(function, n, h=1e-3):
     E = np.eye(n) * h
     for i in range(n):
         for j in range(n):
-            H[i, j] = (function(E[i] + E[j]) - function(E[i] - E[j])
-                       - function(-E[i] + E[j]) + function(-E[i] - E[j])) / (4 * h * h)
+            H[i, j] = (
+                function(E[i] + E[j])
+                - function(E[i] - E[j])
+                - function(-E[i] + E[j])
+                + function(-E[i] - E[j])
+            ) / (4 * h * h)
     return H
 
 
 def kinetic(car, v):
     zs, theta, z1, z2, zp = v
-    return 0.5 * (car.ms * zs**2 + car.Iy * theta**2 + car.m1 * z1**2 + car.m2 * z2**2
-                  + car.m_seat * zp**2)
+    return 0.5 * (
+        car.ms * zs**2 + car.Iy * theta**2 + car.m1 * z1**2 + car.m2 * z2**2 + car.m_seat * zp**2
+    )
 
 
 def potential(car, x):
     (zs, theta, z1, z2, zp), (q1, q2) = x[:5], x[5:]
     d = car.seat_position
-    return 0.5 * (car.k3 * (zs + car.a * theta - z1) ** 2 + car.k4 * (zs - car.b * theta - z2) ** 2
-                  + car.k1 * (z1 - q1) ** 2 + car.k2 * (z2 - q2) ** 2
-                  + car.k_seat * (zp - zs - d * theta) ** 2)
+    return 0.5 * (
+        car.k3 * (zs + car.a * theta - z1) ** 2
+        + car.k4 * (zs - car.b * theta - z2) ** 2
+        + car.k1 * (z1 - q1) ** 2
+        + car.k2 * (z2 - q2) ** 2
+        + car.k_seat * (zp - zs - d * theta) ** 2
+    )
 
 
 def dissipation(car, v):
     zs, theta, z1, z2, zp = v
     d = car.seat_position
-    return 0.5 * (car.c1 * (zs + car.a * theta - z1) ** 2 + car.c2 * (zs - car.b * theta - z2) ** 2
-                  + car.c_seat * (zp - zs - d * theta) ** 2)
+    return 0.5 * (
+        car.c1 * (zs + car.a * theta - z1) ** 2
+        + car.c2 * (zs - car.b * theta - z2) ** 2
+        + car.c_seat * (zp - zs - d * theta) ** 2
+    )
 
 
 def test_matrices_are_the_hessians_of_the_energies():
@@ -90,8 +102,9 @@ def test_a_light_stiff_seat_leaves_the_half_car_and_follows_the_body():
     # the body point under the seat, from the plain half-car's frequency responses
     n, amplitudes = road.complex_amplitudes()
     f = n * road.velocity
-    H = batched_frequency_response(HalfCar(), f, road.velocity,
-                                   outputs=("body_acceleration", "pitch_acceleration"))
+    H = batched_frequency_response(
+        HalfCar(), f, road.velocity, outputs=("body_acceleration", "pitch_acceleration")
+    )
     mount = H["body_acceleration"] + 0.4 * H["pitch_acceleration"]
     expected = math.sqrt(np.sum(np.abs(mount * amplitudes) ** 2) / 2.0)
     assert seated["seat_acceleration"] == pytest.approx(expected, rel=1e-5)
@@ -107,8 +120,9 @@ def test_steady_state_matches_a_time_domain_run(method, rel):
     dt = period / 200
     duration = 40 * period
     run = simulate(CAR, road, velocity, duration, dt, method=method, rtol=1e-8, atol=1e-11)
-    steady = rms_response(CAR, road, velocity, weighting={"seat_acceleration_wk":
-                                                          ("seat_acceleration", WK)})
+    steady = rms_response(
+        CAR, road, velocity, weighting={"seat_acceleration_wk": ("seat_acceleration", WK)}
+    )
     keep = run.t > duration - 20 * period + 1e-9
     for name in ("seat_acceleration", "seat_travel", "body_acceleration", "travel_rear"):
         measured = np.sqrt(np.mean(run[name][keep] ** 2))
@@ -117,13 +131,18 @@ def test_steady_state_matches_a_time_domain_run(method, rel):
     measured = np.sqrt(np.mean(run["seat_acceleration_wk"][keep] ** 2))
     assert measured == pytest.approx(steady["seat_acceleration_wk"], rel=5e-3)
     assert steady["seat_acceleration_wk"] == pytest.approx(
-        steady["seat_acceleration"] * wk_magnitude(velocity / wavelength), rel=1e-12)
+        steady["seat_acceleration"] * wk_magnitude(velocity / wavelength), rel=1e-12
+    )
 
 
 def test_batched_seat_designs_match_one_by_one():
     road = RandomRoad(length=80.0, step=0.1)
-    designs = np.array([[18_000.0, 22_000.0, 1600.0, 1500.0, 30_000.0, 500.0],
-                        [25_000.0, 15_000.0, 900.0, 2500.0, 80_000.0, 0.0]])
+    designs = np.array(
+        [
+            [18_000.0, 22_000.0, 1600.0, 1500.0, 30_000.0, 500.0],
+            [25_000.0, 15_000.0, 900.0, 2500.0, 80_000.0, 0.0],
+        ]
+    )
     batched = rms_response(CAR, road, designs=designs)
     for row, design in enumerate(designs):
         single = rms_response(CAR.with_design(design), road)
@@ -132,13 +151,17 @@ def test_batched_seat_designs_match_one_by_one():
     only_seat = rms_response(CAR, road, designs=designs[:, 4:], parameters=("k_seat", "c_seat"))
     assert only_seat["seat_acceleration"][0] == pytest.approx(
         rms_response(CAR.replace(k_seat=30_000.0, c_seat=500.0), road)["seat_acceleration"],
-        rel=1e-12)
+        rel=1e-12,
+    )
 
 
 def test_the_optimization_problem_takes_the_seated_car_unchanged():
     road = RandomRoad(length=80.0, step=0.1)
-    problem = SuspensionProblem(car=SeatedHalfCar(), road=road,
-                                objectives=("seat_acceleration_wk", "travel_front", "travel_rear"))
+    problem = SuspensionProblem(
+        car=SeatedHalfCar(),
+        road=road,
+        objectives=("seat_acceleration_wk", "travel_front", "travel_rear"),
+    )
     assert problem.variables == ("k3", "k4", "c1", "c2", "k_seat", "c_seat")
     assert problem.units == ("m/s^2", "m", "m")
     low, high = problem.bounds[4]
@@ -147,14 +170,16 @@ def test_the_optimization_problem_takes_the_seated_car_unchanged():
     assert math.sqrt(high / mass) / (2 * math.pi) == pytest.approx(6.0)
     X = np.vstack([problem.bounds.mean(axis=1), problem.bounds[:, 0]])
     F = problem.evaluate(X)
-    expected = objective_matrix(X, SeatedHalfCar(), road, parameters=problem.variables,
-                                objectives=problem.objectives)
+    expected = objective_matrix(
+        X, SeatedHalfCar(), road, parameters=problem.variables, objectives=problem.objectives
+    )
     np.testing.assert_array_equal(F, expected)
     result = problem.optimize(pop_size=8, generations=2, seed=1)
     assert result.F.shape[1] == 3 and np.all(np.isfinite(result.F))
     # the body-only objectives work too, with the seat's k, c fixed
-    np.testing.assert_allclose(default_bounds(SeatedHalfCar(), ("k3",)),
-                               default_bounds(HalfCar(), ("k3",)))
+    np.testing.assert_allclose(
+        default_bounds(SeatedHalfCar(), ("k3",)), default_bounds(HalfCar(), ("k3",))
+    )
 
 
 def test_description_is_json_and_the_seat_cannot_leave_the_wheelbase():

@@ -10,17 +10,21 @@ import scipy.linalg
 from suspension.comfort import wk_magnitude
 from suspension.frequency import rms_response
 from suspension.half_car import HalfCar
-from suspension.quarter_car import QuarterCar
 from suspension.problem import default_bounds
+from suspension.quarter_car import QuarterCar
 from suspension.road import BumpRoad, HarmonicRoad, RandomRoad
 from suspension.simulation import _RoadForcing, foh_discretization, simulate
 
 VELOCITY = 20.0
 # Wavenumbers 0.05, 0.1 and 0.25 cycles/m at 20 m/s: 1, 2 and 5 Hz, a road periodic in 1 s.
 PERIODIC_ROAD = HarmonicRoad([0.05, 0.1, 0.25], [0.01, 0.004, 0.001], [0.3, 1.0, 2.0])
-DESIGNS = np.array([[18_000.0, 22_000.0, 1600.0, 1500.0],
-                    [30_000.0, 15_000.0, 800.0, 2500.0],
-                    [12_000.0, 28_000.0, 2500.0, 900.0]])
+DESIGNS = np.array(
+    [
+        [18_000.0, 22_000.0, 1600.0, 1500.0],
+        [30_000.0, 15_000.0, 800.0, 2500.0],
+        [12_000.0, 28_000.0, 2500.0, 900.0],
+    ]
+)
 
 
 class RampRoad:
@@ -63,8 +67,9 @@ def test_exact_agrees_with_rk45(three_methods):
 
 def test_exact_converges_at_second_order():
     car = QuarterCar()
-    reference = simulate(car, PERIODIC_ROAD, VELOCITY, 1.0, 2.5e-4, method="scipy",
-                         rtol=1e-11, atol=1e-13)
+    reference = simulate(
+        car, PERIODIC_ROAD, VELOCITY, 1.0, 2.5e-4, method="scipy", rtol=1e-11, atol=1e-13
+    )
     errors = []
     for step in (4, 2, 1):  # dt = 1 ms, 0.5 ms, 0.25 ms, sampled at the same times
         run = simulate(car, PERIODIC_ROAD, VELOCITY, 1.0, 2.5e-4 * step, method="exact")
@@ -91,8 +96,9 @@ def test_exact_is_exact_for_a_road_linear_in_time(car):
     for t in result.t:
         growth = scipy.linalg.expm(A * t) - np.eye(A.shape[0])
         expected.append(growth @ Ainv @ B @ q0 + growth @ Ainv @ Ainv @ B @ c - Ainv @ B @ c * t)
-    np.testing.assert_allclose(result.states, np.array(expected), rtol=0,
-                               atol=1e-10 * np.abs(expected).max())
+    np.testing.assert_allclose(
+        result.states, np.array(expected), rtol=0, atol=1e-10 * np.abs(expected).max()
+    )
 
 
 def test_foh_discretization_of_a_constant_input():
@@ -110,11 +116,18 @@ def test_batch_exact_equals_one_design_at_a_time():
     assert batch["travel_front"].shape == (3, 501)
     assert batch.states.shape == (3, 501, 8)
     for i, (k3, k4, c1, c2) in enumerate(DESIGNS):
-        single = simulate(car.replace(k3=k3, k4=k4, c1=c1, c2=c2), PERIODIC_ROAD, VELOCITY, 1.0,
-                          2e-3, method="exact")
+        single = simulate(
+            car.replace(k3=k3, k4=k4, c1=c1, c2=c2),
+            PERIODIC_ROAD,
+            VELOCITY,
+            1.0,
+            2e-3,
+            method="exact",
+        )
         for name in single.keys():
-            np.testing.assert_allclose(batch[name][i], single[name], rtol=1e-12,
-                                       atol=1e-12 * np.abs(single[name]).max())
+            np.testing.assert_allclose(
+                batch[name][i], single[name], rtol=1e-12, atol=1e-12 * np.abs(single[name]).max()
+            )
 
 
 def test_batch_rk45_runs_each_design():
@@ -122,8 +135,14 @@ def test_batch_rk45_runs_each_design():
     # integration within the tolerance (stated in simulate: 1e-4 of the peak, RMS 1e-5).
     car = HalfCar()
     batch = simulate(car, PERIODIC_ROAD, VELOCITY, 0.3, 1e-3, method="rk45", designs=DESIGNS[:2])
-    single = simulate(car.replace(k3=30_000.0, k4=15_000.0, c1=800.0, c2=2500.0), PERIODIC_ROAD,
-                      VELOCITY, 0.3, 1e-3, method="rk45")
+    single = simulate(
+        car.replace(k3=30_000.0, k4=15_000.0, c1=800.0, c2=2500.0),
+        PERIODIC_ROAD,
+        VELOCITY,
+        0.3,
+        1e-3,
+        method="rk45",
+    )
     for name in single.keys():
         peak = np.abs(single[name]).max()
         np.testing.assert_allclose(batch[name][1], single[name], rtol=0, atol=1e-4 * peak)
@@ -131,11 +150,15 @@ def test_batch_rk45_runs_each_design():
     assert batch.cost["nfev"] == 2 * (batch.cost["nfev"] // 2)  # counted for both designs
 
 
-@pytest.mark.parametrize("road", [
-    PERIODIC_ROAD,
-    RandomRoad(length=100.0, min_wavelength=0.5, max_wavelength=20.0, seed=3),
-    BumpRoad(peak=0.05, length=0.5, start=2.0),
-], ids=["periodic", "random", "bump"])
+@pytest.mark.parametrize(
+    "road",
+    [
+        PERIODIC_ROAD,
+        RandomRoad(length=100.0, min_wavelength=0.5, max_wavelength=20.0, seed=3),
+        BumpRoad(peak=0.05, length=0.5, start=2.0),
+    ],
+    ids=["periodic", "random", "bump"],
+)
 def test_batch_rk45_equals_per_design_solve_ivp_within_tolerance(road):
     # The stated tolerance of simulate(..., designs=...) by "rk45" (rtol 1e-6, atol 1e-9):
     # every output within 1e-4 of its peak of scipy's solve_ivp run design by design with the
@@ -148,8 +171,14 @@ def test_batch_rk45_equals_per_design_solve_ivp_within_tolerance(road):
     ours = simulate(car, road, 15.0, 1.5, 2e-3, method="rk45", designs=designs, **options)
     reference = simulate(car, road, 15.0, 1.5, 2e-3, method="scipy", designs=designs, **options)
     ours_rms, reference_rms = ours.rms(), reference.rms()
-    for name in ("body_acceleration", "pitch_acceleration", "travel_front", "travel_rear",
-                 "tire_force_front", "tire_force_rear"):
+    for name in (
+        "body_acceleration",
+        "pitch_acceleration",
+        "travel_front",
+        "travel_rear",
+        "tire_force_front",
+        "tire_force_rear",
+    ):
         peak = np.abs(reference[name]).max(axis=1, keepdims=True)
         assert np.all(np.abs(ours[name] - reference[name]) <= 1e-4 * peak), name
         np.testing.assert_allclose(ours_rms[name], reference_rms[name], rtol=1e-5, err_msg=name)
@@ -172,9 +201,11 @@ def test_road_forcing_by_angle_addition_equals_the_road():
     t, worst = 0.0, 0.0
     for h in steps:
         times = t + nodes * h
-        worst = max(worst,
-                    np.abs(front(t, h)[:, 0, 0] - road.at_time(times)).max(),
-                    np.abs(rear(t, h)[:, 0, 0] - road.at_time(times, delay=delay)).max())
+        worst = max(
+            worst,
+            np.abs(front(t, h)[:, 0, 0] - road.at_time(times)).max(),
+            np.abs(rear(t, h)[:, 0, 0] - road.at_time(times, delay=delay)).max(),
+        )
         t = t + h
     assert worst < 1e-14  # m, against heights of about 1e-2 m
 
@@ -186,8 +217,12 @@ def test_long_run_rms_matches_frequency_domain(car):
     # from the first-order hold and, for the weighted acceleration, the digital Wk filter.
     result = simulate(car, PERIODIC_ROAD, VELOCITY, 30.0, 1e-3, method="exact")
     simulated = result.rms(start=10.0)
-    steady = rms_response(car, PERIODIC_ROAD, VELOCITY,
-                          weighting={"body_acceleration_wk": ("body_acceleration", wk_magnitude)})
+    steady = rms_response(
+        car,
+        PERIODIC_ROAD,
+        VELOCITY,
+        weighting={"body_acceleration_wk": ("body_acceleration", wk_magnitude)},
+    )
     for name, value in steady.items():
         tolerance = 5e-4 if name == "body_acceleration_wk" else 2e-4
         assert simulated[name] == pytest.approx(value, rel=tolerance), name
@@ -240,8 +275,13 @@ def test_rear_input_is_the_front_one_delayed(three_methods):
 
 def test_quarter_car_outputs():
     result = simulate(QuarterCar(), PERIODIC_ROAD, VELOCITY, 0.5, 1e-3, method="exact")
-    assert set(result.keys()) == {"body_displacement", "body_acceleration", "travel",
-                                  "tire_force", "body_acceleration_wk"}
+    assert set(result.keys()) == {
+        "body_displacement",
+        "body_acceleration",
+        "travel",
+        "tire_force",
+        "body_acceleration_wk",
+    }
     assert result.road.shape == (501, 1)
 
 
@@ -273,8 +313,15 @@ def test_deterministic():
     ],
 )
 def test_bad_input(kwargs, match):
-    arguments = {"car": HalfCar(), "road": PERIODIC_ROAD, "velocity": VELOCITY, "duration": 1.0,
-                 "dt": 0.01, "method": "exact", **kwargs}
+    arguments = {
+        "car": HalfCar(),
+        "road": PERIODIC_ROAD,
+        "velocity": VELOCITY,
+        "duration": 1.0,
+        "dt": 0.01,
+        "method": "exact",
+        **kwargs,
+    }
     with pytest.raises(ValueError, match=match):
         simulate(**arguments)
 
@@ -285,8 +332,9 @@ def test_bad_input(kwargs, match):
 def test_outputs_weighting_and_wheelbase_delay_options():
     from suspension.comfort import WK, wk_filter, wk_magnitude
 
-    base = dict(car=HalfCar(), road=PERIODIC_ROAD, velocity=VELOCITY, duration=1.0, dt=0.01,
-                method="exact")
+    base = dict(
+        car=HalfCar(), road=PERIODIC_ROAD, velocity=VELOCITY, duration=1.0, dt=0.01, method="exact"
+    )
     full = simulate(**base)
     assert list(full.keys())[-1] == "body_acceleration_wk"
     chosen = simulate(**base, outputs=("travel_rear", "pitch"))
@@ -306,11 +354,20 @@ def test_outputs_weighting_and_wheelbase_delay_options():
 
 def test_designs_of_other_wheelbases_get_their_own_road():
     rows = [[1.0, 1.5], [1.2, 1.6]]
-    batch = simulate(HalfCar(), PERIODIC_ROAD, VELOCITY, 1.0, 0.01, method="exact", designs=rows,
-                     parameters=("a", "b"))
+    batch = simulate(
+        HalfCar(),
+        PERIODIC_ROAD,
+        VELOCITY,
+        1.0,
+        0.01,
+        method="exact",
+        designs=rows,
+        parameters=("a", "b"),
+    )
     assert batch.road.shape == (2, batch.t.size, 2)
     for i, (a, b) in enumerate(rows):
         single = simulate(HalfCar(a=a, b=b), PERIODIC_ROAD, VELOCITY, 1.0, 0.01, method="exact")
         np.testing.assert_allclose(batch.road[i], single.road, rtol=0, atol=0)
-        np.testing.assert_allclose(batch["travel_rear"][i], single["travel_rear"], rtol=1e-12,
-                                   atol=1e-15)
+        np.testing.assert_allclose(
+            batch["travel_rear"][i], single["travel_rear"], rtol=1e-12, atol=1e-15
+        )

@@ -41,7 +41,7 @@ def test_with_max_step_the_bump_is_resolved(method, exact):
 
 def test_max_step_limits_the_steps_and_is_ignored_by_exact():
     result = simulate(HalfCar(), Bump(), 10.0, 1.0, 1e-3, method="rk45", max_step=0.01)
-    assert result.cost["n_accepted"] >= 100          # 1 s in steps of at most 10 ms
+    assert result.cost["n_accepted"] >= 100  # 1 s in steps of at most 10 ms
     plain = simulate(HalfCar(), Bump(), 10.0, 1.0, 1e-3, method="exact")
     limited = simulate(HalfCar(), Bump(), 10.0, 1.0, 1e-3, method="exact", max_step=0.01)
     assert np.array_equal(plain.states, limited.states)

@@ -39,8 +39,12 @@ def test_vendored_assets_are_complete(tmp_path):
         pytest.skip("node_modules missing: make assets")
     target = tmp_path / "vendor"
     load("vendor_assets").vendor(node_modules, target, tmp_path / "widgets")
-    for name in ("require.js", "html-manager/embed-amd.js", "mathjax/tex-chtml.js",
-                 "anywidget/index.js"):
+    for name in (
+        "require.js",
+        "html-manager/embed-amd.js",
+        "mathjax/tex-chtml.js",
+        "anywidget/index.js",
+    ):
         assert (target / name).is_file()
     assert (tmp_path / "widgets" / "uPlot.iife.min.js").is_file()
     assert list((target / "html-manager").glob("*.woff2"))
@@ -52,7 +56,10 @@ def test_config_without_solutions_hides_folded_answers_and_keeps_the_rest():
     config = yaml.safe_load((ROOT / "_config.yml").read_text())
     reduced = load("toc_without_solutions").config_without_solutions(config)
     assert reduced["sphinx"]["config"]["hide_solutions"] is True
-    assert reduced["sphinx"]["config"]["html_static_path"] == config["sphinx"]["config"]["html_static_path"]
+    assert (
+        reduced["sphinx"]["config"]["html_static_path"]
+        == config["sphinx"]["config"]["html_static_path"]
+    )
     assert "hide_solutions" not in config["sphinx"]["config"]  # the input is not changed
 
 

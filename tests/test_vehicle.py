@@ -65,6 +65,7 @@ def test_an_unknown_parameter_is_named():
 
 # --------------------------------------------------------------------------- LinearVehicle
 
+
 @pytest.mark.parametrize(
     "car, names, rows",
     [
@@ -84,7 +85,9 @@ def test_a_batch_of_any_parameters_equals_the_cars_one_by_one(car, names, rows):
             np.testing.assert_array_equal(getattr(vehicle, key)[i], expected, err_msg=key)
         np.testing.assert_array_equal(vehicle.input_offsets[i], variant.input_offsets)
         system = variant.state_space()
-        for got, expected in zip((A[i], B[i], C[i], D[i]), (system.A, system.B, system.C, system.D)):
+        for got, expected in zip(
+            (A[i], B[i], C[i], D[i]), (system.A, system.B, system.C, system.D)
+        ):
             np.testing.assert_array_equal(got, expected)
 
 
@@ -98,11 +101,11 @@ def test_the_state_space_of_the_description_is_the_first_order_form():
     x_dot = A @ np.concatenate([z, z_dot]) + B @ q
     np.testing.assert_array_equal(x_dot[:5], z_dot)
     z_ddot = x_dot[5:]
-    np.testing.assert_allclose(v.M[0] @ z_ddot + v.C[0] @ z_dot + v.K[0] @ z, v.F[0] @ q,
-                               atol=1e-9)
+    np.testing.assert_allclose(v.M[0] @ z_ddot + v.C[0] @ z_dot + v.K[0] @ z, v.F[0] @ q, atol=1e-9)
     y = C_out @ np.concatenate([z, z_dot]) + D_out @ q
-    np.testing.assert_allclose(y, v.S0[0] @ z + v.S1[0] @ z_dot + v.S2[0] @ z_ddot + v.D[0] @ q,
-                               rtol=1e-12, atol=1e-9)
+    np.testing.assert_allclose(
+        y, v.S0[0] @ z + v.S1[0] @ z_dot + v.S2[0] @ z_ddot + v.D[0] @ q, rtol=1e-12, atol=1e-9
+    )
     assert car.state_space().states[-1] == "zp_dot"
 
 
@@ -113,11 +116,16 @@ def test_to_json_is_plain_data_and_round_trips():
     assert data["parameters"] == ["k3", "k4", "c1", "c2"]
     assert data["units"][2] == "m/s^2" and data["comfort_outputs"] == ["body_acceleration"]
     arrays = {key: np.array(data[key]) for key in MATRIX_NAMES + ("designs", "input_offsets")}
-    rebuilt = LinearVehicle(name=data["name"], coordinates=tuple(data["coordinates"]),
-                            inputs=tuple(data["inputs"]), outputs=tuple(data["outputs"]),
-                            units=tuple(data["units"]),
-                            comfort_outputs=tuple(data["comfort_outputs"]),
-                            parameters=tuple(data["parameters"]), **arrays)
+    rebuilt = LinearVehicle(
+        name=data["name"],
+        coordinates=tuple(data["coordinates"]),
+        inputs=tuple(data["inputs"]),
+        outputs=tuple(data["outputs"]),
+        units=tuple(data["units"]),
+        comfort_outputs=tuple(data["comfort_outputs"]),
+        parameters=tuple(data["parameters"]),
+        **arrays,
+    )
     for key in MATRIX_NAMES:
         np.testing.assert_array_equal(getattr(rebuilt, key), getattr(vehicle, key))
     assert as_vehicle(rebuilt) is rebuilt

@@ -33,8 +33,11 @@ def count_asserts(source: str) -> int:
 def notebook_stats(path: Path) -> dict[str, int]:
     """Code lines and asserts of one notebook, by how the book shows them."""
     cells = json.loads(path.read_text(encoding="utf-8"))["cells"]
-    stats = {f"{kind}_{view}": 0 for kind in ("lines", "asserts")
-             for view in ("visible", "folded", "removed")}
+    stats = {
+        f"{kind}_{view}": 0
+        for kind in ("lines", "asserts")
+        for view in ("visible", "folded", "removed")
+    }
     for cell in cells:
         if cell["cell_type"] != "code":
             continue
@@ -47,8 +50,14 @@ def notebook_stats(path: Path) -> dict[str, int]:
 
 def main(paths: list[str]) -> None:
     notebooks = [Path(p) for p in paths] or sorted(Path("book").glob("*.ipynb"))
-    columns = ("lines_visible", "lines_folded", "lines_removed",
-               "asserts_visible", "asserts_folded", "asserts_removed")
+    columns = (
+        "lines_visible",
+        "lines_folded",
+        "lines_removed",
+        "asserts_visible",
+        "asserts_folded",
+        "asserts_removed",
+    )
     print(f"{'notebook':28s}" + "".join(f"{c:>16s}" for c in columns))
     totals = dict.fromkeys(columns, 0)
     for path in notebooks:

@@ -59,12 +59,15 @@ def _write(path: Path, data: dict) -> None:
 
 if __name__ == "__main__":
     if len(sys.argv) not in (3, 5):
-        sys.exit("usage: python tools/toc_without_solutions.py _toc.yml TOC_OUT.yml "
-                 "[_config.yml CONFIG_OUT.yml]")
+        sys.exit(
+            "usage: python tools/toc_without_solutions.py _toc.yml TOC_OUT.yml "
+            "[_config.yml CONFIG_OUT.yml]"
+        )
     toc = yaml.safe_load(Path(sys.argv[1]).read_text(encoding="utf-8"))
     _write(Path(sys.argv[2]), without_solutions(toc))
     if len(sys.argv) == 5:
         config = yaml.safe_load(Path(sys.argv[3]).read_text(encoding="utf-8"))
-        reduced = rebase_local_extensions(config_without_solutions(config),
-                                          Path(sys.argv[3]).parent, Path(sys.argv[4]).parent)
+        reduced = rebase_local_extensions(
+            config_without_solutions(config), Path(sys.argv[3]).parent, Path(sys.argv[4]).parent
+        )
         _write(Path(sys.argv[4]), reduced)

@@ -78,8 +78,9 @@ class Weighting:
 
 
 #: ISO 2631-1 weighting Wk: vertical (z-axis) vibration of a seated, standing or recumbent person.
-WK = Weighting(name="Wk", f1=0.4, f2=100.0, f3=12.5, f4=12.5, q4=0.63,
-               f5=2.37, q5=0.91, f6=3.35, q6=0.91)
+WK = Weighting(
+    name="Wk", f1=0.4, f2=100.0, f3=12.5, f4=12.5, q4=0.63, f5=2.37, q5=0.91, f6=3.35, q6=0.91
+)
 
 #: ISO 2631-1:1997 Annex C (C.2.3): likely reactions of passengers in public transport to a
 #: weighted RMS acceleration a_w (m/s^2). The bands overlap on purpose; rows are
@@ -112,8 +113,10 @@ def analog_sections(weighting: Weighting = WK, band_limit: bool = True):
     list of (ndarray, ndarray)
         High-pass, [low-pass,] a-v transition and upward step, in that order.
     """
-    w = {name: 2.0 * math.pi * getattr(weighting, name)
-         for name in ("f1", "f2", "f3", "f4", "f5", "f6")}
+    w = {
+        name: 2.0 * math.pi * getattr(weighting, name)
+        for name in ("f1", "f2", "f3", "f4", "f5", "f6")
+    }
     q1 = weighting.q1
     sections = [(np.array([1.0, 0.0, 0.0]), np.array([1.0, w["f1"] / q1, w["f1"] ** 2]))]
     if band_limit:
@@ -316,8 +319,11 @@ def check_weighting(weighting, outputs, time_domain: bool = False) -> dict:
     for name, entry in weighting.items():
         if name in outputs:
             raise ValueError(f"weighted output name {name!r} clashes with an output of the car")
-        if not (isinstance(entry, tuple) and len(entry) == 2
-                and (isinstance(entry[1], Weighting) or callable(entry[1]))):
+        if not (
+            isinstance(entry, tuple)
+            and len(entry) == 2
+            and (isinstance(entry[1], Weighting) or callable(entry[1]))
+        ):
             raise ValueError(
                 f"weighting[{name!r}] must be a pair (base_output, gain function), got {entry!r}"
             )

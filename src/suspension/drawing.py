@@ -7,8 +7,9 @@ from matplotlib.axes import Axes
 from matplotlib.patches import Polygon, Rectangle
 
 
-def spring(ax: Axes, x: float, y0: float, y1: float, width: float = 0.12, coils: int = 6,
-           label: str = "") -> None:
+def spring(
+    ax: Axes, x: float, y0: float, y1: float, width: float = 0.12, coils: int = 6, label: str = ""
+) -> None:
     """Draw a vertical zig-zag spring from (x, y0) up to (x, y1), with an optional label."""
     ends = 0.15 * (y1 - y0)
     zig = np.linspace(y0 + ends, y1 - ends, 2 * coils + 1)
@@ -24,20 +25,30 @@ def damper(ax: Axes, x: float, y0: float, y1: float, width: float = 0.12, label:
     """Draw a vertical dashpot from (x, y0) up to (x, y1), with an optional label."""
     middle = (y0 + y1) / 2
     ax.plot([x, x], [y0, middle - 0.1 * (y1 - y0)], color="k", lw=1.5)
-    ax.plot([x - width / 2, x - width / 2, x + width / 2, x + width / 2],
-            [middle + 0.15 * (y1 - y0), middle - 0.15 * (y1 - y0),
-             middle - 0.15 * (y1 - y0), middle + 0.15 * (y1 - y0)], color="k", lw=1.5)
+    ax.plot(
+        [x - width / 2, x - width / 2, x + width / 2, x + width / 2],
+        [
+            middle + 0.15 * (y1 - y0),
+            middle - 0.15 * (y1 - y0),
+            middle - 0.15 * (y1 - y0),
+            middle + 0.15 * (y1 - y0),
+        ],
+        color="k",
+        lw=1.5,
+    )
     ax.plot([x - width / 3, x + width / 3], [middle - 0.1 * (y1 - y0)] * 2, color="k", lw=2.5)
     ax.plot([x, x], [middle - 0.1 * (y1 - y0), y1], color="k", lw=1.5)
     if label:
         ax.text(x + width, middle, label, ha="left", va="center", fontsize=11)
 
 
-def mass(ax: Axes, x: float, y: float, width: float, height: float, label: str,
-         color: str = "#cfe2f3") -> None:
+def mass(
+    ax: Axes, x: float, y: float, width: float, height: float, label: str, color: str = "#cfe2f3"
+) -> None:
     """Draw a labelled block centred at x with its bottom at y."""
-    ax.add_patch(Rectangle((x - width / 2, y), width, height, facecolor=color, edgecolor="k",
-                           lw=1.5))
+    ax.add_patch(
+        Rectangle((x - width / 2, y), width, height, facecolor=color, edgecolor="k", lw=1.5)
+    )
     ax.text(x, y + height / 2, label, ha="center", va="center", fontsize=12)
 
 
@@ -128,22 +139,30 @@ def draw_half_car(ax: Axes, a: float = 1.0, b: float = 1.5, z=None, labels: bool
     ax.plot([0.0], [centre], marker="o", markersize=9, markerfacecolor="w", markeredgecolor="k")
     ax.plot([0.0], [centre], marker="+", markersize=9, color="k")
     if labels:
-        ax.text(rear / 2 - 0.1, centre, r"body $m_s$, $I_y$", ha="center", va="center",
-                fontsize=12)
+        ax.text(rear / 2 - 0.1, centre, r"body $m_s$, $I_y$", ha="center", va="center", fontsize=12)
         coordinate(ax, 0.0, 2.1 + zs, r"$z_s$")
         ax.annotate(
-            "", xy=(0.5 * np.cos(0.7), centre + 0.5 * np.sin(0.7)),
+            "",
+            xy=(0.5 * np.cos(0.7), centre + 0.5 * np.sin(0.7)),
             xytext=(0.5 * np.cos(-0.7), centre + 0.5 * np.sin(-0.7)),
             arrowprops={"arrowstyle": "->", "lw": 1.5, "connectionstyle": "arc3,rad=0.45"},
         )
         ax.text(0.62, centre, r"$\theta$", fontsize=12, va="center")
         for start, end, name in ((0.0, front, "$a$"), (rear, 0.0, "$b$")):
-            ax.annotate("", xy=(end, -0.3), xytext=(start, -0.3),
-                        arrowprops={"arrowstyle": "<->", "lw": 1.0})
+            ax.annotate(
+                "",
+                xy=(end, -0.3),
+                xytext=(start, -0.3),
+                arrowprops={"arrowstyle": "<->", "lw": 1.0},
+            )
             ax.text((start + end) / 2, -0.42, name, ha="center", va="top", fontsize=12)
         ax.plot([0.0, 0.0], [-0.38, 1.6], color="0.5", lw=0.8, ls=":")
-        ax.annotate("", xy=(x1 + 0.1, 2.45), xytext=(x1 - 0.5, 2.45),
-                    arrowprops={"arrowstyle": "->", "lw": 1.5})
+        ax.annotate(
+            "",
+            xy=(x1 + 0.1, 2.45),
+            xytext=(x1 - 0.5, 2.45),
+            arrowprops={"arrowstyle": "->", "lw": 1.5},
+        )
         ax.text(x1 - 0.2, 2.52, r"$v$", ha="center", va="bottom", fontsize=12)
     ax.set_xlim(x0 - 0.35, x1 + 0.35)
     ax.set_ylim(-0.65 if labels else -0.1, 2.75)

@@ -134,7 +134,8 @@ def objective_matrix(
             raise ValueError(
                 f"dt must be below {max_dt()!r} s for the Wk-weighted objectives, got {dt!r}"
             )
-        result = simulate(vehicle, road, velocity, duration, dt, method=method,
-                          outputs=names, weighting=weighting)
+        result = simulate(
+            vehicle, road, velocity, duration, dt, method=method, outputs=names, weighting=weighting
+        )
         rms = result.rms(start)
     return np.column_stack([np.atleast_1d(rms[name]) for name in names])

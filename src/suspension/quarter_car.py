@@ -96,8 +96,17 @@ class QuarterCar(LinearModel):
         S2[:, 1, 0] = 1.0  # body_acceleration = zs''
         D = np.zeros((N, 4, 1))
         D[:, 3, 0] = p["kt"]
-        return {"M": M, "C": C, "K": K, "F": F, "S0": S0, "S1": np.zeros((N, 4, 2)), "S2": S2,
-                "D": D, "input_offsets": np.zeros((N, 1))}
+        return {
+            "M": M,
+            "C": C,
+            "K": K,
+            "F": F,
+            "S0": S0,
+            "S1": np.zeros((N, 4, 2)),
+            "S2": S2,
+            "D": D,
+            "input_offsets": np.zeros((N, 1)),
+        }
 
     def transmissibility(self, frequencies_hz) -> np.ndarray:
         """Body displacement amplitude per unit road amplitude, |zs / q| (dimensionless)."""

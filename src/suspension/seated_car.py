@@ -80,8 +80,9 @@ class SeatedHalfCar(HalfCar):
 
     def __post_init__(self) -> None:
         super().__post_init__()
-        self.check_values({name: np.array([getattr(self, name)]) for name in ("a", "b",
-                                                                              "seat_position")})
+        self.check_values(
+            {name: np.array([getattr(self, name)]) for name in ("a", "b", "seat_position")}
+        )
 
     def check_values(self, p) -> None:
         """The seat must be mounted between the axles: ``-b <= seat_position <= a``."""
@@ -140,4 +141,3 @@ class SeatedHalfCar(HalfCar):
         """The same car without its seat (the seat's mass removed, not added to the body)."""
         names = [name for name in HalfCar.__dataclass_fields__]
         return HalfCar(**{name: getattr(self, name) for name in names})
-

@@ -135,8 +135,10 @@ def _is_text(value: Any) -> bool:
     """True for a string, or a non-empty tuple or list of strings (compared exactly)."""
     if isinstance(value, str):
         return True
-    return isinstance(value, tuple | list) and bool(value) and all(
-        isinstance(item, str) for item in value
+    return (
+        isinstance(value, tuple | list)
+        and bool(value)
+        and all(isinstance(item, str) for item in value)
     )
 
 
@@ -150,8 +152,10 @@ def _is_index(value: Any) -> bool:
 
 def _numbers(value: tuple) -> bool:
     """True for a tuple of plain numbers (compared as one array: a list or array is fine)."""
-    return all(isinstance(item, int | float | np.integer | np.floating) and not _is_bool(item)
-               for item in value)
+    return all(
+        isinstance(item, int | float | np.integer | np.floating) and not _is_bool(item)
+        for item in value
+    )
 
 
 def _plain_text(got: Any) -> str:
@@ -256,9 +260,7 @@ def close(got: Any, expected: Any, rtol: float, atol: float) -> bool:
 
 def _equal(got: Any, expected: Any, rtol: float, atol: float) -> bool:
     """``got`` is already plain (see :func:`plain`)."""
-    if isinstance(expected, str) or _is_text(expected) or _is_bool(expected) or _is_index(
-        expected
-    ):
+    if isinstance(expected, str) or _is_text(expected) or _is_bool(expected) or _is_index(expected):
         return got == (tuple(expected) if isinstance(expected, list) else expected)
     if isinstance(expected, tuple) and not _numbers(expected):
         return all(_equal(g, e, rtol, atol) for g, e in zip(got, expected))
@@ -307,8 +309,9 @@ def _relative_difference(got: Any, expected: Any) -> float | None:
         return None
 
 
-def _entries_that_differ(got: np.ndarray, expected: np.ndarray, rtol: float, atol: float,
-                         name: str = "") -> list[str]:
+def _entries_that_differ(
+    got: np.ndarray, expected: np.ndarray, rtol: float, atol: float, name: str = ""
+) -> list[str]:
     wrong = ~np.isclose(got, expected, rtol=rtol, atol=atol)
     where = np.argwhere(wrong)
     prefix = f"{name} " if name else ""
@@ -329,9 +332,7 @@ def _comparison(got: Any, expected: Any, unit: str, rtol: float, atol: float) ->
     """The expected/got lines: short, with enough digits to see the difference."""
     several = isinstance(expected, tuple) and not _numbers(expected)
     parts = list(zip(got, expected)) if several else [(got, expected)]
-    big = [
-        isinstance(e, np.ndarray) and (e.ndim >= 2 or e.size > _MANY_ENTRIES) for _, e in parts
-    ]
+    big = [isinstance(e, np.ndarray) and (e.ndim >= 2 or e.size > _MANY_ENTRIES) for _, e in parts]
     if any(big):
         lines = []
         for number, ((g, e), is_big) in enumerate(zip(parts, big), start=1):
@@ -445,8 +446,10 @@ class _CappedOutput(io.TextIOBase):
     def text(self) -> str:
         out = "".join(self.kept)
         if self.dropped:
-            out += (f"\n... ({self.dropped} more characters of printed output not shown: "
-                    "print less inside your function)\n")
+            out += (
+                f"\n... ({self.dropped} more characters of printed output not shown: "
+                "print less inside your function)\n"
+            )
         return out
 
 
@@ -457,8 +460,9 @@ def _stop_thread(thread: threading.Thread) -> None:
     )
 
 
-def _run(function: Callable[..., Any], args: tuple, limit: float, seed: int,
-         output: _CappedOutput) -> Any:
+def _run(
+    function: Callable[..., Any], args: tuple, limit: float, seed: int, output: _CappedOutput
+) -> Any:
     """``function(*args)`` in a worker thread, within ``limit`` seconds, printing to ``output``.
 
     The worker's frames hold only the function, its (fresh) arguments and the result box, so the
@@ -511,8 +515,9 @@ class _Failure(Exception):
         self.not_done = not_done
 
 
-def check(name: str, function: Callable[..., Any], *, hidden: bool = False,
-          strict: bool | None = None) -> None:
+def check(
+    name: str, function: Callable[..., Any], *, hidden: bool = False, strict: bool | None = None
+) -> None:
     """Run the student's ``function`` on every case of task ``name`` and give feedback.
 
     Prints a short confirmation when every case passes. Otherwise the feedback says which case
@@ -574,8 +579,9 @@ def _run_cases(task: Task, function: Callable[..., Any], hidden: bool) -> int:
             sys.stdout.write(printed if printed.endswith("\n") else printed + "\n")
 
 
-def _run_each(task: Task, function: Callable[..., Any], cases: list[Case], hidden: bool,
-              output: _CappedOutput) -> int:
+def _run_each(
+    task: Task, function: Callable[..., Any], cases: list[Case], hidden: bool, output: _CappedOutput
+) -> int:
     kind = "hidden case" if hidden else "case"
     for number, case in enumerate(cases, start=1):
         where = f"{kind} {number} of {len(cases)} ({case.label})"

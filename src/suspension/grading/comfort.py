@@ -39,8 +39,11 @@ def _hidden_rms_cases():
     road = RandomRoad(length=60.0, step=0.05, roughness="D", seed=8)
     _, heights = road.profile()
     return [
-        Case((_read_only(cosine.height(t) - 0.2),), math.sqrt(0.04 + cosine.rms_height**2),
-             "a 5 Hz cosine of amplitude 0.7 on a constant -0.2"),
+        Case(
+            (_read_only(cosine.height(t) - 0.2),),
+            math.sqrt(0.04 + cosine.rms_height**2),
+            "a 5 Hz cosine of amplitude 0.7 on a constant -0.2",
+        ),
         Case((_read_only(heights[:-1]),), road.rms_height, "a class D road over one period"),
     ]
 
@@ -50,18 +53,32 @@ def _rms_cases():
     # A sine of amplitude 2 m/s^2 at 3 Hz, 1000 samples over one second (three whole periods).
     sine = HarmonicRoad([3.0], [2.0], [-math.pi / 2])
     t = np.arange(1000) / 1000.0
-    cases.append(Case((_read_only(sine.height(t)),), sine.rms_height,
-                      "a 3 Hz sine of amplitude 2 m/s^2 over three whole periods"))
+    cases.append(
+        Case(
+            (_read_only(sine.height(t)),),
+            sine.rms_height,
+            "a 3 Hz sine of amplitude 2 m/s^2 over three whole periods",
+        )
+    )
     # The same sine on a constant 0.5 m/s^2: RMS^2 = mean^2 + (A^2 / 2).
     offset = 0.5
-    cases.append(Case((_read_only(sine.height(t) + offset),),
-                      math.sqrt(offset**2 + sine.rms_height**2),
-                      "the sine on a constant offset of 0.5 m/s^2"))
+    cases.append(
+        Case(
+            (_read_only(sine.height(t) + offset),),
+            math.sqrt(offset**2 + sine.rms_height**2),
+            "the sine on a constant offset of 0.5 m/s^2",
+        )
+    )
     # A random road over exactly one period (the last sample repeats the first: left out).
     road = RandomRoad(length=50.0, step=0.05, roughness="C", seed=7)
     _, heights = road.profile()
-    cases.append(Case((_read_only(heights[:-1]),), road.rms_height,
-                      "a class C road profile over one period, m"))
+    cases.append(
+        Case(
+            (_read_only(heights[:-1]),),
+            road.rms_height,
+            "a class C road profile over one period, m",
+        )
+    )
     cases.append(Case((_read_only(np.full(7, -3.0)),), 3.0, "a constant -3 (RMS is 3, not -3)"))
     return cases
 
@@ -125,10 +142,16 @@ def _wk_cases():
     return [
         Case((1.0,), comfort.wk_magnitude(1.0), "f = 1 Hz (ISO 2631-1 table 3: 0.482)"),
         Case((6.3,), comfort.wk_magnitude(6.3), "f = 6.3 Hz (table 3: 1.054)"),
-        Case((_read_only(_BANDS),), comfort.wk_magnitude(_BANDS),
-             "ten frequencies from 0.5 Hz to 80 Hz, as an array"),
-        Case((_read_only([0.1, 250.0]),), comfort.wk_magnitude([0.1, 250.0]),
-             "far outside the band: 0.1 Hz and 250 Hz"),
+        Case(
+            (_read_only(_BANDS),),
+            comfort.wk_magnitude(_BANDS),
+            "ten frequencies from 0.5 Hz to 80 Hz, as an array",
+        ),
+        Case(
+            (_read_only([0.1, 250.0]),),
+            comfort.wk_magnitude([0.1, 250.0]),
+            "far outside the band: 0.1 Hz and 250 Hz",
+        ),
     ]
 
 
@@ -187,31 +210,65 @@ _DT = 2.0**-8  # s: a power of two, so that t = k dt hits t = 1.0 exactly
 
 def _objective_vector_cases(hidden=False):
     raw = (
-        (HalfCar(), RandomRoad(length=100.0, roughness="C", velocity=20.0, seed=11), 1.0,
-         "the default car, class C road at 20 m/s, RMS after a 1 s run-in"),
-        (HalfCar(a=1.3, b=1.2, k3=25_000.0, k4=15_000.0, c1=2_500.0, c2=900.0),
-         RandomRoad(length=100.0, roughness="D", velocity=15.0, seed=12), 0.5,
-         "a car with its centre of gravity behind the middle (a > b), class D at 15 m/s"),
-        (HalfCar(), RandomRoad(length=100.0, roughness="B", velocity=30.0, seed=13), 0.0,
-         "the default car from t = 0 (no run-in), class B at 30 m/s"),
+        (
+            HalfCar(),
+            RandomRoad(length=100.0, roughness="C", velocity=20.0, seed=11),
+            1.0,
+            "the default car, class C road at 20 m/s, RMS after a 1 s run-in",
+        ),
+        (
+            HalfCar(a=1.3, b=1.2, k3=25_000.0, k4=15_000.0, c1=2_500.0, c2=900.0),
+            RandomRoad(length=100.0, roughness="D", velocity=15.0, seed=12),
+            0.5,
+            "a car with its centre of gravity behind the middle (a > b), class D at 15 m/s",
+        ),
+        (
+            HalfCar(),
+            RandomRoad(length=100.0, roughness="B", velocity=30.0, seed=13),
+            0.0,
+            "the default car from t = 0 (no run-in), class B at 30 m/s",
+        ),
     )
     if hidden:
-        raw = ((HalfCar(a=1.1, b=1.5, k3=21_000.0, k4=19_000.0),
-                RandomRoad(length=100.0, roughness="C", velocity=25.0, seed=14), 0.75,
-                "a car with a < b, class C at 25 m/s, run-in 0.75 s"),)
+        raw = (
+            (
+                HalfCar(a=1.1, b=1.5, k3=21_000.0, k4=19_000.0),
+                RandomRoad(length=100.0, roughness="C", velocity=25.0, seed=14),
+                0.75,
+                "a car with a < b, class C at 25 m/s, run-in 0.75 s",
+            ),
+        )
     cases = []
     for car, road, start, label in raw:
         result = simulate(car, road, None, 3.0, _DT, method="exact")
         rms = result.rms(start)
         expected = np.array([rms[name] for name in PAPER_OBJECTIVES])
-        args = (_read_only(result.t), _read_only(result.states),
-                _read_only(result["body_acceleration"]), car.a, car.b, start)
+        args = (
+            _read_only(result.t),
+            _read_only(result.states),
+            _read_only(result["body_acceleration"]),
+            car.a,
+            car.b,
+            start,
+        )
         cases.append(Case(args, expected, label))
     return cases
 
 
-def _objective_variant(t, states, acceleration, a, b, start, sign=1.0, keep_all=False,
-                       swap_arms=False, order=(0, 1, 2), ignore_pitch=False, reduce="rms"):
+def _objective_variant(
+    t,
+    states,
+    acceleration,
+    a,
+    b,
+    start,
+    sign=1.0,
+    keep_all=False,
+    swap_arms=False,
+    order=(0, 1, 2),
+    ignore_pitch=False,
+    reduce="rms",
+):
     keep = np.ones(len(t), dtype=bool) if keep_all else np.asarray(t) >= start - 1e-12
     zs, theta, z1, z2 = (np.asarray(states)[keep, i] for i in range(4))
     if ignore_pitch:
@@ -277,20 +334,38 @@ def _design_cases(hidden=False):
     car = HalfCar()
     heavy = HalfCar(ms=1250.0, Iy=1100.0, m1=50.0, m2=55.0, k1=210_000.0, k2=230_000.0)
     raw = (
-        (np.array([12_000.0, 15_000.0, 1_000.0, 900.0]), car,
-         RandomRoad(length=100.0, roughness="C", velocity=20.0, seed=21), 20.0,
-         "a soft design on the default car, class C at 20 m/s"),
-        (np.array([30_000.0, 26_000.0, 3_000.0, 2_200.0]), heavy,
-         RandomRoad(length=100.0, roughness="B", velocity=30.0, seed=22), 30.0,
-         "a firm design on a heavier car, class B at 30 m/s"),
-        (np.array([18_000.0, 40_000.0, 2_400.0, 800.0]), car,
-         RandomRoad(length=100.0, roughness="D", velocity=10.0, seed=23), 10.0,
-         "a stiff rear spring, class D at 10 m/s"),
+        (
+            np.array([12_000.0, 15_000.0, 1_000.0, 900.0]),
+            car,
+            RandomRoad(length=100.0, roughness="C", velocity=20.0, seed=21),
+            20.0,
+            "a soft design on the default car, class C at 20 m/s",
+        ),
+        (
+            np.array([30_000.0, 26_000.0, 3_000.0, 2_200.0]),
+            heavy,
+            RandomRoad(length=100.0, roughness="B", velocity=30.0, seed=22),
+            30.0,
+            "a firm design on a heavier car, class B at 30 m/s",
+        ),
+        (
+            np.array([18_000.0, 40_000.0, 2_400.0, 800.0]),
+            car,
+            RandomRoad(length=100.0, roughness="D", velocity=10.0, seed=23),
+            10.0,
+            "a stiff rear spring, class D at 10 m/s",
+        ),
     )
     if hidden:
-        raw = ((np.array([22_000.0, 18_000.0, 1_800.0, 1_500.0]), heavy,
-                RandomRoad(length=100.0, roughness="C", velocity=25.0, seed=24), 25.0,
-                "a middle design on a heavier car, class C at 25 m/s"),)
+        raw = (
+            (
+                np.array([22_000.0, 18_000.0, 1_800.0, 1_500.0]),
+                heavy,
+                RandomRoad(length=100.0, roughness="C", velocity=25.0, seed=24),
+                25.0,
+                "a middle design on a heavier car, class C at 25 m/s",
+            ),
+        )
     cases = []
     for design, vehicle, road, velocity, label in raw:
         expected = objective_matrix(design[None, :], vehicle, road, velocity)[0]
@@ -332,19 +407,26 @@ register(
             ),
             Mistake(
                 lambda expected, design, car, road, v: _rms_of(
-                    design, car, road, v, ("body_displacement", "travel_front", "travel_rear")),
+                    design, car, road, v, ("body_displacement", "travel_front", "travel_rear")
+                ),
                 "The first objective is the body ACCELERATION (m/s^2), not its displacement.",
             ),
             Mistake(
                 lambda expected, design, car, road, v: _rms_of(
-                    design, car, road, v, ("body_acceleration_wk", "travel_front", "travel_rear"),
-                    weighting=WK_WEIGHTING),
+                    design,
+                    car,
+                    road,
+                    v,
+                    ("body_acceleration_wk", "travel_front", "travel_rear"),
+                    weighting=WK_WEIGHTING,
+                ),
                 "The paper's first objective is the plain RMS body acceleration, not the "
                 "Wk-weighted one.",
             ),
             Mistake(
                 lambda expected, design, car, road, v: _rms_of(
-                    design, car, road, v, wheelbase_delay=False),
+                    design, car, road, v, wheelbase_delay=False
+                ),
                 "Keep the wheelbase delay: the rear tyre meets the road (a + b) / v later "
                 "(the default of rms_response).",
             ),
@@ -380,8 +462,10 @@ _HIDDEN_LEVELS = (
 
 
 def _label_cases(levels=_LEVELS):
-    return [Case((a_w,), " / ".join(comfort.comfort_class(a_w)), f"a_w = {a_w} m/s^2, {text}")
-            for a_w, text in levels]
+    return [
+        Case((a_w,), " / ".join(comfort.comfort_class(a_w)), f"a_w = {a_w} m/s^2, {text}")
+        for a_w, text in levels
+    ]
 
 
 def _inclusive_top(a_w):

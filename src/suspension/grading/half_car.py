@@ -14,8 +14,20 @@ NOSE_DOWN = np.diag([1.0, -1.0, 1.0, 1.0])  # z = T z~ turns nose-up pitch into 
 _CARS = (
     (HalfCar(), "the default car (Rao's body on Barton & Fieldhouse's wheels)"),
     (
-        HalfCar(ms=1200.0, Iy=1500.0, m1=40.0, m2=50.0, a=1.2, b=1.4, k1=200_000.0,
-                k2=210_000.0, k3=30_000.0, k4=24_000.0, c1=2_000.0, c2=1_800.0),
+        HalfCar(
+            ms=1200.0,
+            Iy=1500.0,
+            m1=40.0,
+            m2=50.0,
+            a=1.2,
+            b=1.4,
+            k1=200_000.0,
+            k2=210_000.0,
+            k3=30_000.0,
+            k4=24_000.0,
+            c1=2_000.0,
+            c2=1_800.0,
+        ),
         "a heavier car whose front spring wins the coupling (a k3 > b k4)",
     ),
     (
@@ -27,13 +39,37 @@ _CARS = (
 # Other cars for nbgrader's hidden tests.
 _HIDDEN_CARS = (
     (
-        HalfCar(ms=1500.0, Iy=2100.0, m1=55.0, m2=60.0, a=1.35, b=1.45, k1=230_000.0,
-                k2=230_000.0, k3=34_000.0, k4=29_000.0, c1=2_400.0, c2=2_100.0),
+        HalfCar(
+            ms=1500.0,
+            Iy=2100.0,
+            m1=55.0,
+            m2=60.0,
+            a=1.35,
+            b=1.45,
+            k1=230_000.0,
+            k2=230_000.0,
+            k3=34_000.0,
+            k4=29_000.0,
+            c1=2_400.0,
+            c2=2_100.0,
+        ),
         "an estate car",
     ),
     (
-        HalfCar(ms=900.0, Iy=1100.0, m1=35.0, m2=35.0, a=1.05, b=1.25, k1=180_000.0,
-                k2=180_000.0, k3=19_000.0, k4=21_000.0, c1=1_500.0, c2=1_400.0),
+        HalfCar(
+            ms=900.0,
+            Iy=1100.0,
+            m1=35.0,
+            m2=35.0,
+            a=1.05,
+            b=1.25,
+            k1=180_000.0,
+            k2=180_000.0,
+            k3=19_000.0,
+            k4=21_000.0,
+            c1=1_500.0,
+            c2=1_400.0,
+        ),
         "a small car whose rear spring wins the coupling",
     ),
 )
@@ -194,8 +230,7 @@ register(
                 "The rear tyre is a whole wheelbase a + b behind the front one, not b.",
             ),
             Mistake(
-                lambda tau, a, b, v: 1000.0 * tau,
-                "Give the delay in seconds, not milliseconds.",
+                lambda tau, a, b, v: 1000.0 * tau, "Give the delay in seconds, not milliseconds."
             ),
         ),
         rtol=1e-9,

@@ -39,7 +39,7 @@ def decay(t, y):
 
 def oscillator(t, y):
     """A 1 Hz undamped oscillator, y = (x, x'): dy/dt = (x', -(2 pi)^2 x)."""
-    return np.array([y[1], -(2.0 * np.pi) ** 2 * y[0]])
+    return np.array([y[1], -((2.0 * np.pi) ** 2) * y[0]])
 
 
 def forced(t, y):
@@ -60,17 +60,32 @@ def _step_cases(hidden=False):
     cases = [
         (decay, 0.0, [1.0], 0.1, "dy/dt = -2 y from y = 1, h = 0.1 s"),
         (oscillator, 0.0, [1.0, 0.0], 0.05, "a 1 Hz oscillator released from x = 1, h = 0.05 s"),
-        (quarter_car_on_a_sine, 0.2, [0.01, 0.002, -0.05, 0.1], 0.004,
-         "the quarter-car on a road sine at t = 0.2 s, h = 4 ms"),
-        (forced, 0.3, [0.5, -1.0], 0.2,
-         "dy/dt = cos(3 t) - y at t = 0.3 s (depends on t), h = 0.2 s"),
+        (
+            quarter_car_on_a_sine,
+            0.2,
+            [0.01, 0.002, -0.05, 0.1],
+            0.004,
+            "the quarter-car on a road sine at t = 0.2 s, h = 4 ms",
+        ),
+        (
+            forced,
+            0.3,
+            [0.5, -1.0],
+            0.2,
+            "dy/dt = cos(3 t) - y at t = 0.3 s (depends on t), h = 0.2 s",
+        ),
     ]
     if hidden:
         cases = [
             (oscillator, 1.0, [0.0, 2.0], 0.02, "the oscillator from x' = 2 at t = 1 s"),
             (forced, 2.0, [1.0], 0.5, "dy/dt = cos(3 t) - y at t = 2 s, h = 0.5 s"),
-            (quarter_car_on_a_sine, 0.0, [0.0, 0.0, 0.0, 0.0], 0.01,
-             "the quarter-car at rest on a road sine, h = 10 ms"),
+            (
+                quarter_car_on_a_sine,
+                0.0,
+                [0.0, 0.0, 0.0, 0.0],
+                0.01,
+                "the quarter-car at rest on a road sine, h = 10 ms",
+            ),
         ]
     return [(fun, t, *_read_only(y), h, label) for fun, t, y, h, label in cases]
 
@@ -170,8 +185,9 @@ def _derivative_cases(cars=_CARS, states=_STATES):
     return cases
 
 
-def _derivative_with(car, x, q, tyre_input=True, damper_sign=1.0, masses_swapped=False,
-                     tyre_on_body=False):
+def _derivative_with(
+    car, x, q, tyre_input=True, damper_sign=1.0, masses_swapped=False, tyre_on_body=False
+):
     """The quarter-car's dx/dt with one of the usual modelling mistakes (wrong answers only)."""
     zs, zu, vs, vu = x
     spring = car.ks * (zs - zu) + damper_sign * car.cs * (vs - vu)  # force on the body, down
@@ -270,14 +286,16 @@ register(
                 "complex: |1 + h s|^2 <= 1 gives h <= -2 Re(s) / |s|^2.",
             ),
             Mistake(
-                lambda expected, car: float(np.max(-2.0 * _eigenvalues(car).real
-                                                   / np.abs(_eigenvalues(car)) ** 2)),
+                lambda expected, car: float(
+                    np.max(-2.0 * _eigenvalues(car).real / np.abs(_eigenvalues(car)) ** 2)
+                ),
                 "That step is stable for one mode only: every mode must stay bounded, so take "
                 "the smallest limit over all eigenvalues.",
             ),
             Mistake(
-                lambda expected, car: float(np.min(-_eigenvalues(car).real
-                                                   / np.abs(_eigenvalues(car)) ** 2)),
+                lambda expected, car: float(
+                    np.min(-_eigenvalues(car).real / np.abs(_eigenvalues(car)) ** 2)
+                ),
                 "The factor 2 is missing: |1 + h s|^2 = 1 + 2 h Re(s) + h^2 |s|^2 <= 1 gives "
                 "h <= -2 Re(s) / |s|^2.",
             ),
@@ -329,12 +347,19 @@ def _order_cases(hidden=False):
         cases.append(Case(_read_only(h, errors), _observed_order(h, errors), label))
     # a measured study with scatter: the points do not lie on one line
     h = np.array([0.1, 0.05, 0.02, 0.01, 0.005])
-    scatter = np.array([1.3, 0.8, 1.1, 0.7, 1.2]) if not hidden else np.array([0.9, 1.4, 1.0,
-                                                                                0.8, 1.1])
+    scatter = (
+        np.array([1.3, 0.8, 1.1, 0.7, 1.2]) if not hidden else np.array([0.9, 1.4, 1.0, 0.8, 1.1])
+    )
     errors = 3.0 * h**2 * scatter
-    cases.append(Case(_read_only(h, errors), _observed_order(h, errors),
-                      "another measured study with scatter" if hidden
-                      else "a measured study with scatter (fit all points)"))
+    cases.append(
+        Case(
+            _read_only(h, errors),
+            _observed_order(h, errors),
+            "another measured study with scatter"
+            if hidden
+            else "a measured study with scatter (fit all points)",
+        )
+    )
     return cases
 
 

@@ -50,10 +50,7 @@ _HIDDEN_DOMINANCE_CASES = (
 
 
 def _dominance_cases(table=_DOMINANCE_CASES):
-    return [
-        Case((np.array(a), np.array(b)), dominates(a, b), label)
-        for a, b, label in table
-    ]
+    return [Case((np.array(a), np.array(b)), dominates(a, b), label) for a, b, label in table]
 
 
 register(
@@ -214,8 +211,16 @@ _FRONTS = (
     ([[1.0, 4.0], [2.0, 2.5], [4.0, 1.0]], "three points"),
     ([[1.0, 2.0], [2.0, 1.0]], "two points"),
     (
-        [[0.1, 0.8, 0.6], [0.3, 0.6, 0.7], [0.5, 0.5, 0.5], [0.7, 0.2, 0.65],
-         [0.4, 0.7, 0.3], [0.6, 0.4, 0.45], [0.2, 0.3, 0.9], [0.8, 0.55, 0.15]],
+        [
+            [0.1, 0.8, 0.6],
+            [0.3, 0.6, 0.7],
+            [0.5, 0.5, 0.5],
+            [0.7, 0.2, 0.65],
+            [0.4, 0.7, 0.3],
+            [0.6, 0.4, 0.45],
+            [0.2, 0.3, 0.9],
+            [0.8, 0.55, 0.15],
+        ],
         "eight points, three objectives",
     ),
 )
@@ -223,16 +228,16 @@ _FRONTS = (
 
 _HIDDEN_FRONTS = (
     ([[0.0, 2.0], [0.3, 1.1], [0.5, 0.7], [1.2, 0.2], [2.0, 0.0]], "five points, shuffled gaps"),
-    ([[5.0, 1.0, 3.0], [1.0, 5.0, 2.0], [3.0, 3.0, 1.0], [2.0, 4.0, 4.0]],
-     "four points, three objectives"),
+    (
+        [[5.0, 1.0, 3.0], [1.0, 5.0, 2.0], [3.0, 3.0, 1.0], [2.0, 4.0, 4.0]],
+        "four points, three objectives",
+    ),
     ([[0.4, 0.6]], "one point"),
 )
 
 
 def _crowding_cases(table=_FRONTS):
-    return [
-        Case((np.array(F),), crowding_distance(F), label) for F, label in table
-    ]
+    return [Case((np.array(F),), crowding_distance(F), label) for F, label in table]
 
 
 def _crowding_with(F, boundary=np.inf, normalize=True, neighbours=True, by_row_order=False):
@@ -273,9 +278,7 @@ register(
                 "otherwise the objective with the largest units decides alone.",
             ),
             Mistake(
-                lambda expected, F: np.where(
-                    np.isinf(expected), expected, expected / F.shape[1]
-                ),
+                lambda expected, F: np.where(np.isinf(expected), expected, expected / F.shape[1]),
                 "Add the contributions of the objectives (a plain sum, as Deb et al. 2002); "
                 "do not average them.",
             ),
@@ -435,8 +438,19 @@ def _sbx_cases(table=_SBX):
     ]
 
 
-def _sbx_wrong(y1, y2, lower, upper, eta, u, bounded=True, exponent=None, half_split=False,
-               clip=False, room_factor=2.0):
+def _sbx_wrong(
+    y1,
+    y2,
+    lower,
+    upper,
+    eta,
+    u,
+    bounded=True,
+    exponent=None,
+    half_split=False,
+    clip=False,
+    room_factor=2.0,
+):
     """SBX children with one of the usual mistakes (for wrong answers only)."""
     exponent = 1.0 / (eta + 1.0) if exponent is None else exponent
     children = []
@@ -487,10 +501,7 @@ register(
                 "1 + 2 (upper - y2) / (y2 - y1) for c2. Far from the bounds the children hardly "
                 "change, so look at the digits.",
             ),
-            Mistake(
-                _sbx_exponent_one_over_eta,
-                "The exponent is 1 / (eta + 1), not 1 / eta.",
-            ),
+            Mistake(_sbx_exponent_one_over_eta, "The exponent is 1 / (eta + 1), not 1 / eta."),
             Mistake(
                 lambda expected, *args: expected[::-1],
                 "Return (c1, c2) in that order: c1 the child on the side of y1 (the lower one), "
@@ -517,11 +528,17 @@ _HYPERVOLUME_SETS = (
     ([[1.0, 3.0], [2.0, 2.0], [3.0, 1.0]], (4.0, 4.0), "three points sorted by f1"),
     ([[3.0, 1.0], [1.0, 3.0], [2.0, 2.0]], (4.0, 4.0), "the same three points, unsorted"),
     ([[1.0, 3.0], [2.0, 2.0], [2.5, 2.5], [3.0, 1.0]], (4.0, 4.0), "with a dominated point"),
-    ([[1.0, 3.0], [2.0, 2.0], [5.0, 0.5], [0.5, 6.0]], (4.0, 4.0),
-     "two points beyond the reference point"),
+    (
+        [[1.0, 3.0], [2.0, 2.0], [5.0, 0.5], [0.5, 6.0]],
+        (4.0, 4.0),
+        "two points beyond the reference point",
+    ),
     ([[0.5, 0.5]], (1.1, 1.1), "a single point"),
-    ([[0.0, 1.0], [0.25, 0.5], [1.0, 0.0], [0.0625, 0.75]], (1.1, 1.1),
-     "four points of the ZDT1 front, unsorted"),
+    (
+        [[0.0, 1.0], [0.25, 0.5], [1.0, 0.0], [0.0625, 0.75]],
+        (1.1, 1.1),
+        "four points of the ZDT1 front, unsorted",
+    ),
     ([[5.0, 1.0], [1.0, 5.0]], (4.0, 4.0), "no point inside the reference box"),
 )
 
@@ -534,8 +551,7 @@ _HIDDEN_HYPERVOLUME_SETS = (
 
 def _hypervolume_cases(table=_HYPERVOLUME_SETS):
     return [
-        Case((np.array(F), np.array(ref)), hypervolume(F, ref), label)
-        for F, ref, label in table
+        Case((np.array(F), np.array(ref)), hypervolume(F, ref), label) for F, ref, label in table
     ]
 
 

@@ -13,8 +13,10 @@ TWO_PI = 2.0 * np.pi
 _CARS = (
     (QuarterCar(), "the default car of Barton & Fieldhouse"),
     (QuarterCar(ms=400.0, mu=50.0, ks=30_000.0, cs=2_500.0, kt=250_000.0), "a heavier car"),
-    (QuarterCar(ms=250.0, mu=40.0, ks=15_000.0, cs=0.0, kt=180_000.0),
-     "a light car with no damper"),
+    (
+        QuarterCar(ms=250.0, mu=40.0, ks=15_000.0, cs=0.0, kt=180_000.0),
+        "a light car with no damper",
+    ),
 )
 
 # Other cars for nbgrader's hidden tests (never shown in feedback of the visible checks).

@@ -18,8 +18,12 @@ TWO_PI = 2.0 * np.pi
 
 
 def _class_cases(hidden=False):
-    letters = (("A", "class A"), ("C", "class C"), ("e", "class E written in lower case"),
-               ("H", "class H"))
+    letters = (
+        ("A", "class A"),
+        ("C", "class C"),
+        ("e", "class E written in lower case"),
+        ("H", "class H"),
+    )
     if hidden:
         letters = (("B", "class B"), ("d", "class D written in lower case"), ("G", "class G"))
     return [Case((letter,), iso8608_gd(letter), label) for letter, label in letters]
@@ -45,8 +49,7 @@ register(
             ),
             Mistake(
                 lambda gd, letter: 1e6 * gd,
-                "Give Gd(n0) in m^3: the table lists it in units of 1e-6 m^3, so multiply by "
-                "1e-6.",
+                "Give Gd(n0) in m^3: the table lists it in units of 1e-6 m^3, so multiply by 1e-6.",
             ),
             Mistake(
                 lambda gd, letter: 4.0 * gd,
@@ -85,9 +88,7 @@ def _amplitude_cases(hidden=False):
             (iso8608_gd("D"), np.array([0.05, 0.25, 1.0]), 0.01, "class D, three wavenumbers"),
             (iso8608_gd("B"), road.wavenumbers[::7], road.delta_n, "class B, every 7th harmonic"),
         )
-    return [
-        Case((gd, n, dn), iso8608_amplitudes(n, dn, gd), label) for gd, n, dn, label in runs
-    ]
+    return [Case((gd, n, dn), iso8608_amplitudes(n, dn, gd), label) for gd, n, dn, label in runs]
 
 
 register(
@@ -142,8 +143,10 @@ def _rms_cases(hidden=False):
         (1e-5, 2.0, 3.0, "a narrow band, 2 m to 3 m"),
     )
     if hidden:
-        runs = ((iso8608_gd("B"), 1.0, 30.0, "class B, 1 m to 30 m"),
-                (2e-4, 0.25, 8.0, "Gd(n0) = 2e-4 m^3, 0.25 m to 8 m"))
+        runs = (
+            (iso8608_gd("B"), 1.0, 30.0, "class B, 1 m to 30 m"),
+            (2e-4, 0.25, 8.0, "Gd(n0) = 2e-4 m^3, 0.25 m to 8 m"),
+        )
     return [
         Case((gd, low, high), iso8608_rms_height(gd, low, high), label)
         for gd, low, high, label in runs
@@ -194,8 +197,10 @@ def _input_cases(hidden=False):
         (random, t, 1.2, 1.6, 25.0, "a random road, a = 1.2 m, b = 1.6 m at 25 m/s"),
     )
     if hidden:
-        runs = ((two_waves, t[::3], 1.4, 1.1, 13.0, "two harmonics, a = 1.4 m, b = 1.1 m"),
-                (random, t[:15], 1.0, 1.7, 31.0, "a random road at 31 m/s"))
+        runs = (
+            (two_waves, t[::3], 1.4, 1.1, 13.0, "two harmonics, a = 1.4 m, b = 1.1 m"),
+            (random, t[:15], 1.0, 1.7, 31.0, "a random road at 31 m/s"),
+        )
     return [
         Case((road, times, a, b, v), road.wheel_inputs(times, v, wheelbase=a + b), label)
         for road, times, a, b, v, label in runs
@@ -248,14 +253,18 @@ register(
 
 
 def _band_cases(hidden=False):
-    runs = ((0.5, 50.0, 20.0, "0.5-50 m at 20 m/s"), (0.1, 100.0, 30.0, "0.1-100 m at 30 m/s"),
-            (1.0, 10.0, 8.3, "1-10 m at 8.3 m/s"))
+    runs = (
+        (0.5, 50.0, 20.0, "0.5-50 m at 20 m/s"),
+        (0.1, 100.0, 30.0, "0.1-100 m at 30 m/s"),
+        (1.0, 10.0, 8.3, "1-10 m at 8.3 m/s"),
+    )
     if hidden:
         runs = ((0.2, 40.0, 15.0, "0.2-40 m at 15 m/s"), (2.0, 25.0, 33.0, "2-25 m at 33 m/s"))
     cases = []
     for low, high, v, label in runs:
-        road = RandomRoad(length=high, step=low / 2, min_wavelength=low, max_wavelength=high,
-                          velocity=v)
+        road = RandomRoad(
+            length=high, step=low / 2, min_wavelength=low, max_wavelength=high, velocity=v
+        )
         cases.append(Case((low, high, v), road.frequency_band, label))
     return cases
 

@@ -76,10 +76,19 @@ def control(name, label, low, high, step, value, unit="", digits=0) -> dict:
     positions = (value - low) / step
     if abs(positions - round(positions)) > 1e-9 * max(1.0, positions):
         # a browser's slider snaps its value to low + k step: it would show another design
-        raise ValueError(f"control {name!r}: value {value} is not low + k step "
-                         f"(low={low}, step={step})")
-    return {"name": name, "label": label, "min": low, "max": high, "step": step,
-            "value": value, "unit": unit, "digits": int(digits)}
+        raise ValueError(
+            f"control {name!r}: value {value} is not low + k step (low={low}, step={step})"
+        )
+    return {
+        "name": name,
+        "label": label,
+        "min": low,
+        "max": high,
+        "step": step,
+        "value": value,
+        "unit": unit,
+        "digits": int(digits),
+    }
 
 
 def choice(name, label, options, value) -> dict:
@@ -141,8 +150,11 @@ def vehicle_data(car, parameters, ties=None) -> dict:
 def road_data(road) -> dict:
     """A road's distinct wavenumbers (cycles/m) and complex amplitudes (m), as plain lists."""
     wavenumbers, phasors = road.complex_amplitudes()
-    return {"wavenumbers": wavenumbers.tolist(), "re": phasors.real.tolist(),
-            "im": phasors.imag.tolist()}
+    return {
+        "wavenumbers": wavenumbers.tolist(),
+        "re": phasors.real.tolist(),
+        "im": phasors.imag.tolist(),
+    }
 
 
 def periodic_road_data(road, period, samples, max_wavenumber) -> dict:
@@ -160,20 +172,27 @@ def periodic_road_data(road, period, samples, max_wavenumber) -> dict:
         coefficients[-1] /= 2.0
     wavenumbers = np.arange(coefficients.size) / period
     keep = wavenumbers <= max_wavenumber
-    return {"wavenumbers": wavenumbers[keep].tolist(), "re": coefficients.real[keep].tolist(),
-            "im": coefficients.imag[keep].tolist()}
+    return {
+        "wavenumbers": wavenumbers[keep].tolist(),
+        "re": coefficients.real[keep].tolist(),
+        "im": coefficients.imag[keep].tolist(),
+    }
 
 
 def weighting_data(weighting=comfort.WK) -> list:
     """The weighting's analog sections ``[[numerator, denominator], ...]`` (polynomials in s)."""
-    return [[numerator.tolist(), denominator.tolist()]
-            for numerator, denominator in comfort.analog_sections(weighting)]
+    return [
+        [numerator.tolist(), denominator.tolist()]
+        for numerator, denominator in comfort.analog_sections(weighting)
+    ]
 
 
 def comfort_scale_data() -> list:
     """ISO 2631-1 Annex C as ``[[low, high or None, reaction], ...]`` (m/s^2; None: no limit)."""
-    return [[low, None if math.isinf(high) else high, label]
-            for low, high, label in comfort.COMFORT_SCALE]
+    return [
+        [low, None if math.isinf(high) else high, label]
+        for low, high, label in comfort.COMFORT_SCALE
+    ]
 
 
 class Panel(anywidget.AnyWidget):
@@ -214,8 +233,10 @@ class Panel(anywidget.AnyWidget):
         controls = {c["name"]: c for c in self.spec["controls"]}
         for name, value in design.items():
             if name not in controls:
-                raise ValueError(f"design: {name!r} is not a control of this panel "
-                                 f"(controls: {sorted(controls)})")
+                raise ValueError(
+                    f"design: {name!r} is not a control of this panel "
+                    f"(controls: {sorted(controls)})"
+                )
             c = controls[name]
             if "options" in c:
                 if value not in c["options"]:

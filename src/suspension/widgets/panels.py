@@ -20,8 +20,15 @@ from suspension.widgets import (
     weighting_data,
 )
 
-__all__ = ["half_car_panel", "quarter_car_panel", "process_panel", "front_panel", "lookup_panel",
-           "lookup_view", "road_panel"]
+__all__ = [
+    "half_car_panel",
+    "quarter_car_panel",
+    "process_panel",
+    "front_panel",
+    "lookup_panel",
+    "lookup_view",
+    "road_panel",
+]
 
 HALF_CAR_RESPONSES = (
     ("body_acceleration", "body acceleration", "|z̈s / q1| (m/s² per m)"),
@@ -31,8 +38,10 @@ HALF_CAR_RESPONSES = (
 
 
 def _outputs(rows, scale=1.0, digits=3):
-    return [{"name": name, "title": title, "label": label, "scale": scale, "digits": digits}
-            for name, title, label in rows]
+    return [
+        {"name": name, "title": title, "label": label, "scale": scale, "digits": digits}
+        for name, title, label in rows
+    ]
 
 
 def half_car_panel(car, frequencies, velocity, controls) -> Panel:
@@ -56,18 +65,30 @@ def half_car_panel(car, frequencies, velocity, controls) -> Panel:
         "vehicle": vehicle_data(car, names),
         "reference": {c["name"]: c["value"] for c in controls},
         "views": [
-            {"type": "modes", "labels": ["bounce", "pitch", "wheel hop", "and"],
-             "digits": [2, 2, 1, 1], "damping": {"digits": 2}},
-            {"type": "response", "frequencies": np.asarray(frequencies, float).tolist(),
-             "velocity": float(velocity), "outputs": _outputs(HALF_CAR_RESPONSES),
-             "logx": False, "logy": True, "reference": True, "height": 180},
+            {
+                "type": "modes",
+                "labels": ["bounce", "pitch", "wheel hop", "and"],
+                "digits": [2, 2, 1, 1],
+                "damping": {"digits": 2},
+            },
+            {
+                "type": "response",
+                "frequencies": np.asarray(frequencies, float).tolist(),
+                "velocity": float(velocity),
+                "outputs": _outputs(HALF_CAR_RESPONSES),
+                "logx": False,
+                "logy": True,
+                "reference": True,
+                "height": 180,
+            },
         ],
     }
     return Panel(car, spec)
 
 
-def quarter_car_panel(car, frequencies, bump, velocity, controls, duration=3.0, dt=0.002,
-                      period=200.0) -> Panel:
+def quarter_car_panel(
+    car, frequencies, bump, velocity, controls, duration=3.0, dt=0.002, period=200.0
+) -> Panel:
     """Chapter 1: body mass, spring and damper; transmissibility and the bump response.
 
     The bump response is the steady state of the bump repeated every ``period`` metres (its
@@ -98,19 +119,37 @@ def quarter_car_panel(car, frequencies, bump, velocity, controls, duration=3.0, 
         "reference": {c["name"]: c["value"] for c in controls},
         "roads": {"bump": periodic_road_data(bump, period, samples, max_wavenumber=10.0)},
         "views": [
-            {"type": "modes", "labels": ["body", "wheel hop"], "digits": [2, 1],
-             "damping": {"digits": 2}},
-            {"type": "response", "frequencies": np.asarray(frequencies, float).tolist(),
-             "velocity": float(velocity),
-             "outputs": _outputs([("body_displacement", "body transmissibility",
-                                   "|zs / q|")]),
-             "logx": True, "logy": True, "reference": True, "height": 200},
-            {"type": "history", "road": "bump", "velocity": float(velocity),
-             "time": [0.0, float(dt), int(round(duration / dt)) + 1], "window": 0.0,
-             "outputs": _outputs([("body_displacement", "body displacement over the bump", "mm"),
-                                  ("travel", "suspension travel over the bump", "mm")],
-                                 scale=1000.0),
-             "height": 170},
+            {
+                "type": "modes",
+                "labels": ["body", "wheel hop"],
+                "digits": [2, 1],
+                "damping": {"digits": 2},
+            },
+            {
+                "type": "response",
+                "frequencies": np.asarray(frequencies, float).tolist(),
+                "velocity": float(velocity),
+                "outputs": _outputs([("body_displacement", "body transmissibility", "|zs / q|")]),
+                "logx": True,
+                "logy": True,
+                "reference": True,
+                "height": 200,
+            },
+            {
+                "type": "history",
+                "road": "bump",
+                "velocity": float(velocity),
+                "time": [0.0, float(dt), int(round(duration / dt)) + 1],
+                "window": 0.0,
+                "outputs": _outputs(
+                    [
+                        ("body_displacement", "body displacement over the bump", "mm"),
+                        ("travel", "suspension travel over the bump", "mm"),
+                    ],
+                    scale=1000.0,
+                ),
+                "height": 170,
+            },
         ],
     }
     return Panel(car, spec)
@@ -123,8 +162,17 @@ PROCESS_OUTPUTS = (
 )
 
 
-def process_panel(car, controls, road_length=100.0, seed=2017, duration=3.0, dt=0.0025,
-                  run_in=1.0, radius_of_gyration=0.9, classes="ABCDE") -> Panel:
+def process_panel(
+    car,
+    controls,
+    road_length=100.0,
+    seed=2017,
+    duration=3.0,
+    dt=0.0025,
+    run_in=1.0,
+    radius_of_gyration=0.9,
+    classes="ABCDE",
+) -> Panel:
     """Chapter 5: "Process this solution": time histories, RMS table and comfort class.
 
     The roads (one per ISO 8608 class offered, the same seed) are exported as harmonics; the
@@ -142,40 +190,71 @@ def process_panel(car, controls, road_length=100.0, seed=2017, duration=3.0, dt=
     names = [c["name"] for c in controls if c["name"] not in ("speed", "roughness")]
     ties = {"ms": {"Iy": radius_of_gyration**2}} if "ms" in names else {}
     speed = {"control": "speed"}
-    outputs = [{"name": name, "label": label, "scale": scale, "digits": digits,
-                "title": name.replace("_", " ")}
-               for name, label, scale, digits in PROCESS_OUTPUTS]
-    weighted = {"name": "body_acceleration_wk", "base": "body_acceleration", "weighting": "wk",
-                "label": "a_w (m/s²)", "scale": 1.0, "digits": 3}
-    history_outputs = [dict(o, label=o["label"].split(" ", 1)[1].strip("()"),
-                            title=o["title"]) for o in outputs]
+    outputs = [
+        {
+            "name": name,
+            "label": label,
+            "scale": scale,
+            "digits": digits,
+            "title": name.replace("_", " "),
+        }
+        for name, label, scale, digits in PROCESS_OUTPUTS
+    ]
+    weighted = {
+        "name": "body_acceleration_wk",
+        "base": "body_acceleration",
+        "weighting": "wk",
+        "label": "a_w (m/s²)",
+        "scale": 1.0,
+        "digits": 3,
+    }
+    history_outputs = [
+        dict(o, label=o["label"].split(" ", 1)[1].strip("()"), title=o["title"]) for o in outputs
+    ]
     history_outputs[0]["label"] = "m/s²"
     spec = {
         "title": "Process this solution",
         "controls": controls,
         "vehicle": vehicle_data(car, names, ties),
         "ties": ties,
-        "roads": {letter: road_data(roads.RandomRoad(length=road_length, roughness=letter,
-                                                     seed=seed))
-                  for letter in classes},
+        "roads": {
+            letter: road_data(roads.RandomRoad(length=road_length, roughness=letter, seed=seed))
+            for letter in classes
+        },
         "weightings": {"wk": weighting_data()},
         "comfort_scale": comfort_scale_data(),
         "views": [
-            {"type": "history", "road": {"control": "roughness"}, "velocity": speed,
-             "time": [0.0, float(dt), int(round(duration / dt))], "window": float(run_in),
-             "outputs": history_outputs + [dict(weighted, hidden=True)], "height": 170},
-            {"type": "rms", "road": {"control": "roughness"}, "velocity": speed,
-             "outputs": outputs + [weighted],
-             "caption": f"RMS values; the road is {road_length:g} m long (seed {seed})",
-             "rows": [{"label": "steady state (Parseval)", "source": "steady"},
-                      {"label": f"last {duration - run_in:g} s of the history",
-                       "source": "window", "view": 0, "columns": [0, 1, 2, 3]}],
-             "comfort": "body_acceleration_wk", "comfort_label": "ISO 2631-1 comfort",
-             "comfort_source": "steady-state a_w, Annex C"},
+            {
+                "type": "history",
+                "road": {"control": "roughness"},
+                "velocity": speed,
+                "time": [0.0, float(dt), int(round(duration / dt))],
+                "window": float(run_in),
+                "outputs": history_outputs + [dict(weighted, hidden=True)],
+                "height": 170,
+            },
+            {
+                "type": "rms",
+                "road": {"control": "roughness"},
+                "velocity": speed,
+                "outputs": outputs + [weighted],
+                "caption": f"RMS values; the road is {road_length:g} m long (seed {seed})",
+                "rows": [
+                    {"label": "steady state (Parseval)", "source": "steady"},
+                    {
+                        "label": f"last {duration - run_in:g} s of the history",
+                        "source": "window",
+                        "view": 0,
+                        "columns": [0, 1, 2, 3],
+                    },
+                ],
+                "comfort": "body_acceleration_wk",
+                "comfort_label": "ISO 2631-1 comfort",
+                "comfort_source": "steady-state a_w, Annex C",
+            },
         ],
     }
     return Panel(car, spec)
-
 
 
 def front_panel(car, road, X, F, default_F, duration=3.0, dt=0.0025, note=None) -> Panel:
@@ -206,15 +285,36 @@ def front_panel(car, road, X, F, default_F, duration=3.0, dt=0.0025, note=None) 
     order = np.argsort(F[:, 1], kind="stable")  # by front travel: the plot's x axis
     X, F = X[order], F[order]
     names = ("k3", "k4", "c1", "c2")
-    outputs = [{"name": name, "label": label, "scale": scale, "digits": digits,
-                "title": name.replace("_", " ")}
-               for name, label, scale, digits in PROCESS_OUTPUTS]
-    weighted = {"name": "body_acceleration_wk", "base": "body_acceleration", "weighting": "wk",
-                "label": "a_w (m/s²)", "scale": 1.0, "digits": 3}
+    outputs = [
+        {
+            "name": name,
+            "label": label,
+            "scale": scale,
+            "digits": digits,
+            "title": name.replace("_", " "),
+        }
+        for name, label, scale, digits in PROCESS_OUTPUTS
+    ]
+    weighted = {
+        "name": "body_acceleration_wk",
+        "base": "body_acceleration",
+        "weighting": "wk",
+        "label": "a_w (m/s²)",
+        "scale": 1.0,
+        "digits": 3,
+    }
     history_outputs = [dict(o, label="m/s²" if o["scale"] == 1.0 else "mm") for o in outputs]
     velocity = float(road.velocity)
-    controls = [control("solution", f"design on the front (0-{len(X) - 1}: least to most "
-                        "front travel)", 0, len(X) - 1, 1, int(np.argmin(F[:, 0])))]
+    controls = [
+        control(
+            "solution",
+            f"design on the front (0-{len(X) - 1}: least to most front travel)",
+            0,
+            len(X) - 1,
+            1,
+            int(np.argmin(F[:, 0])),
+        )
+    ]
     spec = {
         "title": f"Evaluate: the front on a class {road.roughness} road at {velocity:g} m/s",
         "note": note,
@@ -226,36 +326,65 @@ def front_panel(car, road, X, F, default_F, duration=3.0, dt=0.0025, note=None) 
         "comfort_scale": comfort_scale_data(),
         "front": {"F": F.tolist()},
         "views": [
-            {"type": "front", "control": "solution", "x": (1e3 * F[:, 1]).tolist(),
-             "y": F[:, 0].tolist(), "default": [1e3 * default_F[1], default_F[0]],
-             "title": "the front (click a design)", "xlabel": "RMS front travel (mm)",
-             "ylabel": "RMS body acceleration (m/s²)",
-             "legend": "Blue: the designs of the front; red ring: the chosen one; black star: "
-                       "the default car."},
-            {"type": "front3d", "control": "solution", "title": "the front in 3-D",
-             "points": np.column_stack([1e3 * F[:, 1], 1e3 * F[:, 2], F[:, 0]]).tolist(),
-             "default": [1e3 * default_F[1], 1e3 * default_F[2], default_F[0]],
-             "axes": ["RMS front travel", "RMS rear travel", "RMS body acceleration"],
-             "units": ["mm", "mm", "m/s²"], "digits": [2, 2, 3],
-             "azimuth": -0.6, "elevation": 0.45,
-             "readout": "3-D view, chosen design",
-             "legend": "Blue: the designs (paler: farther); red ring: the chosen one; black "
-                       "star: the default car.",
-             "keys": "Drag, or focus the plot and press the arrow keys, to rotate it; click a "
-                     "design, or press Page Up / Page Down, to choose it."},
-            {"type": "design", "label": "Chosen design",
-             "parameters": [{"name": "k3", "label": "k3", "unit": "N/m"},
-                            {"name": "k4", "label": "k4", "unit": "N/m"},
-                            {"name": "c1", "label": "c1", "unit": "N s/m"},
-                            {"name": "c2", "label": "c2", "unit": "N s/m"}]},
-            {"type": "rms", "road": "run", "velocity": velocity, "outputs": outputs + [weighted],
-             "caption": "RMS values of the chosen design (steady state, Parseval)",
-             "rows": [{"label": "steady state", "source": "steady"}],
-             "comfort": "body_acceleration_wk", "comfort_label": "ISO 2631-1 comfort",
-             "comfort_source": "steady-state a_w, Annex C"},
-            {"type": "history", "road": "run", "velocity": velocity,
-             "time": [0.0, float(dt), int(round(duration / dt))], "window": 0.0,
-             "outputs": history_outputs, "height": 170},
+            {
+                "type": "front",
+                "control": "solution",
+                "x": (1e3 * F[:, 1]).tolist(),
+                "y": F[:, 0].tolist(),
+                "default": [1e3 * default_F[1], default_F[0]],
+                "title": "the front (click a design)",
+                "xlabel": "RMS front travel (mm)",
+                "ylabel": "RMS body acceleration (m/s²)",
+                "legend": "Blue: the designs of the front; red ring: the chosen one; black star: "
+                "the default car.",
+            },
+            {
+                "type": "front3d",
+                "control": "solution",
+                "title": "the front in 3-D",
+                "points": np.column_stack([1e3 * F[:, 1], 1e3 * F[:, 2], F[:, 0]]).tolist(),
+                "default": [1e3 * default_F[1], 1e3 * default_F[2], default_F[0]],
+                "axes": ["RMS front travel", "RMS rear travel", "RMS body acceleration"],
+                "units": ["mm", "mm", "m/s²"],
+                "digits": [2, 2, 3],
+                "azimuth": -0.6,
+                "elevation": 0.45,
+                "readout": "3-D view, chosen design",
+                "legend": "Blue: the designs (paler: farther); red ring: the chosen one; black "
+                "star: the default car.",
+                "keys": "Drag, or focus the plot and press the arrow keys, to rotate it; click a "
+                "design, or press Page Up / Page Down, to choose it.",
+            },
+            {
+                "type": "design",
+                "label": "Chosen design",
+                "parameters": [
+                    {"name": "k3", "label": "k3", "unit": "N/m"},
+                    {"name": "k4", "label": "k4", "unit": "N/m"},
+                    {"name": "c1", "label": "c1", "unit": "N s/m"},
+                    {"name": "c2", "label": "c2", "unit": "N s/m"},
+                ],
+            },
+            {
+                "type": "rms",
+                "road": "run",
+                "velocity": velocity,
+                "outputs": outputs + [weighted],
+                "caption": "RMS values of the chosen design (steady state, Parseval)",
+                "rows": [{"label": "steady state", "source": "steady"}],
+                "comfort": "body_acceleration_wk",
+                "comfort_label": "ISO 2631-1 comfort",
+                "comfort_source": "steady-state a_w, Annex C",
+            },
+            {
+                "type": "history",
+                "road": "run",
+                "velocity": velocity,
+                "time": [0.0, float(dt), int(round(duration / dt))],
+                "window": 0.0,
+                "outputs": history_outputs,
+                "height": 170,
+            },
         ],
     }
     return Panel(car, spec)
@@ -282,15 +411,18 @@ def lookup_panel(title, controls, views, note=None) -> Panel:
         count = int(round((c["max"] - c["min"]) / c["step"])) + 1
         expected = [c["min"] + k * c["step"] for k in range(count)]
         if not np.allclose(view["positions"], expected, rtol=0, atol=1e-9 * c["step"]):
-            raise ValueError(f"view {view['title']!r}: positions must be every position of "
-                             f"{c['name']!r}, {expected[0]:g} to {expected[-1]:g} by {c['step']:g}")
+            raise ValueError(
+                f"view {view['title']!r}: positions must be every position of "
+                f"{c['name']!r}, {expected[0]:g} to {expected[-1]:g} by {c['step']:g}"
+            )
         view["positions"] = expected
     spec = {"title": title, "note": note, "controls": controls, "views": views}
     return Panel(None, spec)
 
 
-def lookup_view(key, title, xlabel, ylabel, control_name, positions, edges, densities, readouts,
-                colour=None) -> dict:
+def lookup_view(
+    key, title, xlabel, ylabel, control_name, positions, edges, densities, readouts, colour=None
+) -> dict:
     """A step plot (a histogram over ``edges``) looked up by the value of ``control_name``.
 
     ``densities[k]`` (one value per bin) and ``readouts[k]`` (``[(label, value, digits, unit),
@@ -301,14 +433,23 @@ def lookup_view(key, title, xlabel, ylabel, control_name, positions, edges, dens
     for density in densities:
         density = np.asarray(density, float)
         if density.shape != (edges.size - 1,):
-            raise ValueError(f"view {title!r}: each density needs {edges.size - 1} bins, "
-                             f"got {density.shape}")
+            raise ValueError(
+                f"view {title!r}: each density needs {edges.size - 1} bins, got {density.shape}"
+            )
         series.append(np.append(density, density[-1]).tolist())
-    return {"type": "lookup", "key": key, "title": title, "xlabel": xlabel, "ylabel": ylabel,
-            "control": control_name, "positions": [float(p) for p in positions],
-            "x": edges.tolist(), "series": series,
-            "readouts": [[[str(a), float(b), int(c), str(d)] for a, b, c, d in r]
-                         for r in readouts], "colour": colour}
+    return {
+        "type": "lookup",
+        "key": key,
+        "title": title,
+        "xlabel": xlabel,
+        "ylabel": ylabel,
+        "control": control_name,
+        "positions": [float(p) for p in positions],
+        "x": edges.tolist(),
+        "series": series,
+        "readouts": [[[str(a), float(b), int(c), str(d)] for a, b, c, d in r] for r in readouts],
+        "colour": colour,
+    }
 
 
 def road_panel(road, classes, seeds, velocity_range=(5.0, 40.0, 1.0), note=None) -> Panel:
@@ -338,22 +479,33 @@ def road_panel(road, classes, seeds, velocity_range=(5.0, 40.0, 1.0), note=None)
         ratios = phasors / reference
         if not np.allclose(ratios, ratios[0], rtol=1e-12, atol=0.0):
             raise ValueError(
-                f"class {letter}: the road is not a scaled class {road.roughness} road")
+                f"class {letter}: the road is not a scaled class {road.roughness} road"
+            )
         scale[letter] = float(ratios[0].real)
     low, high, step = velocity_range
     count = int(round(road.length / road.step))
     spec = {
         "title": "Show road",
         "note": note,
-        "controls": [choice("roughness", "class (ISO 8608)", classes, road.roughness),
-                     control("seed", "seed", min(seeds), max(seeds), 1, road.seed),
-                     control("velocity", "velocity (m/s)", low, high, step, road.velocity,
-                             unit="m/s")],
-        "roads": {str(seed): base if seed == road.seed else road_data(road.replace(seed=seed))
-                  for seed in seeds},
-        "views": [{"type": "profile", "road": {"control": "seed"}, "velocity": {"control":
-                   "velocity"}, "scale": scale, "scale_control": "roughness",
-                   "distance": [0.0, road.length / count, count]}],
+        "controls": [
+            choice("roughness", "class (ISO 8608)", classes, road.roughness),
+            control("seed", "seed", min(seeds), max(seeds), 1, road.seed),
+            control("velocity", "velocity (m/s)", low, high, step, road.velocity, unit="m/s"),
+        ],
+        "roads": {
+            str(seed): base if seed == road.seed else road_data(road.replace(seed=seed))
+            for seed in seeds
+        },
+        "views": [
+            {
+                "type": "profile",
+                "road": {"control": "seed"},
+                "velocity": {"control": "velocity"},
+                "scale": scale,
+                "scale_control": "roughness",
+                "distance": [0.0, road.length / count, count],
+            }
+        ],
     }
     if list(seeds) != list(range(min(seeds), max(seeds) + 1)):
         raise ValueError(f"seeds must be consecutive integers, got {list(seeds)}")
