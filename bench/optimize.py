@@ -27,9 +27,19 @@ run per evaluated design; the output says so.
 
 BLAS runs single-threaded (``OPENBLAS_NUM_THREADS=1`` unless set), as in bench/evaluate.py.
 
+With ``--file-cost`` it measures instead what the command line's results files cost per
+generation, for runs of 100, 400 and 800 generations (population 100, frequency method):
+``suspension optimize`` is run in a subprocess and timed, beside the same optimization with no
+files (``SuspensionProblem().optimize`` in a subprocess too); the difference per generation is
+the files' cost. It must not grow with the number of generations (before issue 11 both files were
+rewritten in full, with fsync, after every generation: quadratic). ``--source DIR`` adds the
+same measurement for another checkout's ``src`` folder (e.g. the code before a change), side by
+side in the same run.
+
 Usage::
 
     python bench/optimize.py [--repeats 3] [--budget 120]
+    python bench/optimize.py --file-cost [--generations 100,400,800] [--source OLD/src]
 """
 
 from __future__ import annotations
@@ -40,8 +50,11 @@ for _variable in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
     os.environ.setdefault(_variable, "1")
 
 import argparse  # noqa: E402
+import subprocess  # noqa: E402
 import sys  # noqa: E402
+import tempfile  # noqa: E402
 import time  # noqa: E402
+from pathlib import Path  # noqa: E402
 
 import numpy as np  # noqa: E402
 import scipy.integrate  # noqa: E402
@@ -103,8 +116,54 @@ def timed_run(problem: SuspensionProblem, budget: float | None):
     return time.perf_counter() - start, result
 
 
+BARE_RUN = ("import sys; from suspension.problem import SuspensionProblem; "
+            "SuspensionProblem().optimize(100, int(sys.argv[1]), seed=0)")
+
+
+def _timed_subprocess(command: list[str], source: Path) -> float:
+    """Wall time of one subprocess run with ``source`` first on the import path."""
+    environment = dict(os.environ, PYTHONPATH=str(source))
+    start = time.perf_counter()
+    subprocess.run(command, check=True, env=environment, capture_output=True)
+    return time.perf_counter() - start
+
+
+def file_cost(generations: list[int], sources: dict[str, Path]) -> int:
+    """Per-generation cost of the results files, for each source folder and run length."""
+    print(f"suspension optimize --pop-size 100 --generations N --seed 0 (frequency method), "
+          f"against the same optimization with no files; one run each")
+    header = (f"{'code':10s} {'N':>5s} {'CLI (s)':>9s} {'no files (s)':>13s} "
+              f"{'files per generation':>22s}")
+    print(header)
+    print("-" * len(header))
+    per_generation = {}
+    for label, source in sources.items():
+        for count in generations:
+            with tempfile.TemporaryDirectory() as folder:
+                cli = _timed_subprocess(
+                    [sys.executable, "-m", "suspension", "optimize", "--pop-size", "100",
+                     "--generations", str(count), "--seed", "0", "--no-progress",
+                     "--output", str(Path(folder) / "run.txt")], source)
+            bare = _timed_subprocess([sys.executable, "-c", BARE_RUN, str(count)], source)
+            cost = (cli - bare) / count
+            per_generation[label, count] = cost
+            print(f"{label:10s} {count:5d} {cli:9.2f} {bare:13.2f} {1e3 * cost:19.2f} ms")
+    print()
+    for label in sources:
+        first, last = per_generation[label, generations[0]], per_generation[label, generations[-1]]
+        print(f"{label}: files per generation at N = {generations[-1]} / at N = {generations[0]}:"
+              f" {last / first if first > 0 else float('nan'):.2f}")
+    return 0
+
+
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--file-cost", action="store_true",
+                        help="measure the results files' cost per generation instead")
+    parser.add_argument("--generations", default="100,400,800",
+                        help="--file-cost: comma-separated run lengths")
+    parser.add_argument("--source", type=Path, default=None,
+                        help="--file-cost: another checkout's src folder, measured beside this one")
     parser.add_argument("--repeats", type=int, default=3,
                         help="single solve_ivp evaluations timed (best taken)")
     parser.add_argument("--budget", type=float, default=120.0,
@@ -112,6 +171,11 @@ def main(argv=None) -> int:
     args = parser.parse_args(argv)
     if args.repeats < 1:
         parser.error("--repeats must be at least 1")
+    if args.file_cost:
+        sources = {"this": Path(__file__).resolve().parents[1] / "src"}
+        if args.source is not None:
+            sources = {"source": args.source.resolve(), **sources}
+        return file_cost([int(n) for n in args.generations.split(",")], sources)
 
     car = HalfCar()
     road = RandomRoad(roughness="C", velocity=VELOCITY, seed=0)

@@ -58,27 +58,23 @@ def test_interrupted_then_resumed_equals_uninterrupted(tmp_path, monkeypatch):
     whole, part = tmp_path / "whole.txt", tmp_path / "part.txt"
     assert cli.main(["optimize", *SMALL, "--output", str(whole)]) == 0
 
-    real_write = results.write_atomically
-    writes = {"count": 0}
+    real_add = results.RunFiles.add
 
-    def interrupt_after_three_generations(path, text):
-        real_write(path, text)
-        writes["count"] += 1
-        if writes["count"] == 6:  # two files per generation
+    def interrupt_after_three_generations(self, generation):
+        real_add(self, generation)
+        if generation.number == 3:
             raise KeyboardInterrupt
 
-    monkeypatch.setattr(results, "write_atomically", interrupt_after_three_generations)
+    monkeypatch.setattr(results.RunFiles, "add", interrupt_after_three_generations)
     with pytest.raises(SystemExit) as exit_info:
         cli.main(["optimize", *SMALL, "--output", str(part)])
     assert exit_info.value.code == 130
-    monkeypatch.setattr(results, "write_atomically", real_write)
+    monkeypatch.setattr(results.RunFiles, "add", real_add)
     assert len(results.read_text(part)[0]) == 3
 
     assert cli.main(["optimize", *SMALL, "--output", str(part), "--resume"]) == 0
     assert part.read_text() == whole.read_text()
-    assert json.loads((tmp_path / "part.json").read_text()) == json.loads(
-        (tmp_path / "whole.json").read_text()
-    )
+    assert (tmp_path / "part.json").read_bytes() == (tmp_path / "whole.json").read_bytes()
 
 
 def test_sigint_from_outside_then_resume(tmp_path):

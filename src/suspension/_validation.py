@@ -75,3 +75,30 @@ def finite_array(name: str, value: object, ndim: int | None = None) -> np.ndarra
     if not np.all(np.isfinite(array)):
         raise ValueError(f"{name} must contain only finite numbers (no NaN or inf)")
     return array
+
+
+#: The speeds a road vehicle can have, m/s: from a crawl (1 cm/s) to 150 m/s (540 km/h, above
+#: every road car's top speed). Outside it the road's time scale is absurd (1e-300 m/s makes
+#: every input frequency vanish, 1e300 m/s overflows the frequency responses).
+VELOCITY_RANGE = (0.01, 150.0)
+
+
+def velocity(value: object, default: float | None = None, name: str = "velocity") -> float:
+    """The vehicle speed, m/s: ``value``, or ``default`` when ``value`` is None, checked.
+
+    Returns the speed as a float if it is finite and within :data:`VELOCITY_RANGE`; otherwise
+    (or when both are None) raises a ``ValueError`` naming ``name``, the value and the range.
+    """
+    low, high = VELOCITY_RANGE
+    if value is None:
+        value = default
+    if value is None:
+        raise ValueError(f"{name} (m/s, {low:g} to {high:g}) is needed to turn distance into time")
+    number = as_real(name, value)
+    if not low <= number <= high:
+        sign = "positive, " if number <= 0.0 else ""
+        raise ValueError(
+            f"{name} must be {sign}between {low:g} and {high:g} m/s (a road vehicle's speed), "
+            f"got {number!r}"
+        )
+    return number

@@ -1,19 +1,30 @@
 """Command line: ``suspension optimize``, ``suspension evaluate`` and ``suspension road``.
 
-Run ``suspension --help`` or ``python -m suspension COMMAND --help``. Bad arguments give one
-clear message and exit status 2, never a traceback.
+Run ``suspension --help`` or ``python -m suspension COMMAND --help``.
+
+Exit status (also in ``--help``): 0 done; 2 a user error (one line naming the option, its value
+and what is allowed, never a traceback: bad options, damaged or foreign files, work above the
+size limits); 3 a constrained run (``--travel-limit``) finished but no design meets the limit;
+130 interrupted (continue with ``--resume``).
+
+The files of a run belong to it: a run does not overwrite another run's files without
+``--force``, and a lock held for its lifetime makes a second run on the same files fail at once.
 """
 
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 from collections.abc import Sequence
 from pathlib import Path
 
 import numpy as np
 
+from suspension import _validation as check
+from suspension import files
 from suspension.half_car import HalfCar
+from suspension.integrate import IntegrationError
 from suspension.objectives import OBJECTIVES, PAPER_OBJECTIVES, UNITS
 from suspension.road import RandomRoad
 
@@ -27,6 +38,23 @@ CAR_PARAMETERS = {
     "k1": "front tyre stiffness, N/m",
     "k2": "rear tyre stiffness, N/m",
 }
+#: The car parameters the command accepts (low, high, unit): from a small model car to a heavy
+#: truck axle; outside them the derived design bounds overflow.
+CAR_RANGES = {
+    "ms": (1.0, 1e5, "kg"), "Iy": (0.1, 1e7, "kg m^2"), "m1": (0.1, 1e4, "kg"),
+    "m2": (0.1, 1e4, "kg"), "a": (0.01, 20.0, "m"), "b": (0.01, 20.0, "m"),
+    "k1": (10.0, 1e9, "N/m"), "k2": (10.0, 1e9, "N/m"),
+}
+#: Work above these is refused before it starts (``--allow-large`` runs it anyway).
+MEMORY_LIMIT = 2e9  # bytes
+ROAD_SAMPLES_LIMIT = 2_000_000
+SORT_BYTES_PER_PAIR = 8  # the constrained domination sort: bool (2 N) x (2 N) matrices, 8 alive
+TIME_DOMAIN_BYTES_PER_STEP = 256  # per design and output time: 8 states, 8 bytes, 4 copies
+#: Exit status of a constrained run that finished with no design meeting the limit.
+INFEASIBLE_STATUS = 3
+EPILOG = ("exit status: 0 done; 2 a user error (bad option, damaged or foreign file, work above "
+          "the size limits); 3 a --travel-limit run finished but no design meets the limit; "
+          "130 interrupted (continue with --resume)")
 DESIGN = {"k3": "front spring, N/m", "k4": "rear spring, N/m", "c1": "front damper, N s/m",
           "c2": "rear damper, N s/m"}
 
@@ -48,7 +76,9 @@ def _add_road(parser: argparse.ArgumentParser) -> None:
                        help="shortest wavelength, m")
     group.add_argument("--max-wavelength", type=float, default=road.max_wavelength,
                        help="longest wavelength, m")
-    group.add_argument("--velocity", type=float, default=20.0, help="speed, m/s (default 20)")
+    low, high = check.VELOCITY_RANGE
+    group.add_argument("--velocity", type=float, default=20.0,
+                       help=f"speed, m/s, {low:g} to {high:g} (default 20)")
     group.add_argument("--road-seed", type=int, default=0, help="seed of the random phases")
 
 
@@ -56,8 +86,9 @@ def _add_car(parser: argparse.ArgumentParser) -> None:
     car = HalfCar()
     group = parser.add_argument_group("car (defaults: the package's HalfCar)")
     for name, text in CAR_PARAMETERS.items():
+        low, high, _ = CAR_RANGES[name]
         group.add_argument(f"--{name}", type=float, default=getattr(car, name),
-                           help=f"{text} (default {getattr(car, name):g})")
+                           help=f"{text}, {low:g} to {high:g} (default {getattr(car, name):g})")
 
 
 def _add_method(parser: argparse.ArgumentParser) -> None:
@@ -67,19 +98,24 @@ def _add_method(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--duration", type=float, default=10.0,
                         help="time-domain methods: length of the run, s")
     parser.add_argument("--dt", type=float, default=0.005, help="time-domain methods: step, s")
+    parser.add_argument("--allow-large", action="store_true",
+                        help=f"run work estimated above the limits (memory "
+                             f"{MEMORY_LIMIT / 1e9:g} GB, {ROAD_SAMPLES_LIMIT:,} road samples)")
 
 
 def _parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="suspension",
         description="Suspension design by multi-objective optimization (half-car, NSGA-II).",
+        epilog=EPILOG,
     )
     commands = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
 
     optimize = commands.add_parser(
         "optimize", help="tune k3, k4, c1, c2 with NSGA-II and write the results files",
         description="Tune the half-car's springs and dampers with NSGA-II. Writes the paper's "
-                    "results text file and a JSON file with the settings and every generation.")
+                    "results text file, a JSON Lines record with the settings and every "
+                    "generation, and a checkpoint to --resume from.", epilog=EPILOG)
     _add_road(optimize)
     _add_car(optimize)
     _add_method(optimize)
@@ -101,12 +137,15 @@ def _parser() -> argparse.ArgumentParser:
     group.add_argument("--json", type=Path, default=None,
                        help="machine-readable record (default: the output name with .json)")
     group.add_argument("--resume", action="store_true",
-                       help="continue an interrupted run from its JSON file's last generation")
+                       help="continue an interrupted run from its checkpoint's last generation")
+    group.add_argument("--force", action="store_true",
+                       help="overwrite the files of another run (or of this one) at these paths")
     group.add_argument("--no-progress", action="store_true", help="no progress bar")
 
     evaluate = commands.add_parser(
         "evaluate", help="one design: the RMS objectives and the ISO 2631 comfort class",
-        description="Evaluate one design (the paper's 'Process this solution').")
+        description="Evaluate one design (the paper's 'Process this solution').",
+        epilog=EPILOG)
     for name, text in DESIGN.items():
         evaluate.add_argument(f"--{name}", type=float, default=getattr(HalfCar(), name),
                               help=f"{text} (default {getattr(HalfCar(), name):g})")
@@ -115,8 +154,11 @@ def _parser() -> argparse.ArgumentParser:
     _add_method(evaluate)
 
     road = commands.add_parser("road", help="generate a road; save its profile plot and data",
-                               description="Generate a road (the paper's 'Show road').")
+                               description="Generate a road (the paper's 'Show road').",
+                               epilog=EPILOG)
     _add_road(road)
+    road.add_argument("--allow-large", action="store_true",
+                      help=f"write more than {ROAD_SAMPLES_LIMIT:,} road samples")
     road.add_argument("--plot", type=Path, default=Path("road.png"), help="figure file (PNG/PDF/SVG)")
     road.add_argument("--data", type=Path, default=Path("road.csv"), help="CSV of x (m), h (m)")
     return parser
@@ -162,81 +204,212 @@ def _problem(arguments):
 
 # --------------------------------------------------------------------------- commands
 
+def _check_common(arguments) -> None:
+    """Check the options every command shares, naming the option (``--road-seed``, ...)."""
+    check.velocity(arguments.velocity, name="--velocity")
+    check.positive_int("--road-seed", arguments.road_seed, minimum=0)
+    for name in ("length", "step", "min_wavelength", "max_wavelength"):
+        check.positive(f"--{name.replace('_', '-')}", getattr(arguments, name), "m")
+    for name, (low, high, unit) in CAR_RANGES.items():
+        value = getattr(arguments, name, None)
+        if value is not None and not low <= check.as_real(f"--{name}", value) <= high:
+            raise UserError(f"--{name} must be between {low:g} and {high:g} {unit}, got {value!r}")
+    if getattr(arguments, "method", "frequency") != "frequency":
+        check.positive("--duration", arguments.duration, "s")
+        check.positive("--dt", arguments.dt, "s")
+
+
+def _gigabytes(count: float) -> str:
+    return f"{count / 1e9:.3g} GB"
+
+
+def _check_work(arguments, designs: int) -> None:
+    """Refuse, before it starts, work whose memory is estimated above :data:`MEMORY_LIMIT`."""
+    if arguments.allow_large:
+        return
+    estimates = []
+    if arguments.command == "optimize":
+        pairs = (2 * designs) ** 2
+        estimates.append((SORT_BYTES_PER_PAIR * pairs,
+                          f"--pop-size {designs}: the non-dominated sort of the {2 * designs} "
+                          f"parents and offspring holds {2 * designs} x {2 * designs} matrices"))
+    if arguments.method != "frequency":
+        steps = arguments.duration / arguments.dt
+        estimates.append((TIME_DOMAIN_BYTES_PER_STEP * steps * designs,
+                          f"--duration {arguments.duration:g} s at --dt {arguments.dt:g} s is "
+                          f"{steps:.3g} time steps for each of {designs} designs"))
+    for size, what in estimates:
+        if size > MEMORY_LIMIT:
+            raise UserError(f"{what}: about {_gigabytes(size)} of memory, above the limit of "
+                            f"{_gigabytes(MEMORY_LIMIT)}; make it smaller, or run it anyway "
+                            "with --allow-large")
+
+
+def _paths(arguments) -> dict[str, Path]:
+    """The optimize command's output files by option name, checked before any work."""
+    from suspension.results import checkpoint_path
+
+    json_path = arguments.json or arguments.output.with_suffix(".json")
+    if json_path.suffix != ".json":
+        raise UserError(f"--json must end with .json, got {str(json_path)!r}")
+    if arguments.output.suffix == ".json":
+        raise UserError(f"--output is the text file; give it a name not ending with .json, got "
+                        f"{str(arguments.output)!r}")
+    paths = {"--output": arguments.output, "--json": json_path,
+             "the checkpoint": checkpoint_path(json_path)}
+    files.check_distinct(paths)
+    for name, path in paths.items():
+        files.check_output(path, name)
+    return paths
+
+
+def _lock(path: Path, owner: str) -> files.RunLock:
+    target = files.resolve(path)
+    return files.RunLock(target.with_name(f".{target.name}.lock"), owner)
+
+
+def _refuse_overwrite(paths: dict[str, Path], run_files, generations: int) -> None:
+    """``UserError`` when an output already exists: a run owns its files (see ``--force``)."""
+    from suspension import results
+
+    existing = [name for name, path in paths.items() if path.exists()]
+    if not existing:
+        return
+    json_path, checkpoint = paths["--json"], paths["the checkpoint"]
+    if json_path.exists():
+        try:
+            header = results.read_header(json_path)
+        except (ValueError, OSError):
+            raise UserError(f"--json {str(json_path)!r} exists and is not a record of suspension "
+                            "optimize; choose another name, or overwrite it with --force") from None
+        if header["run"] != run_files.run:
+            changed = sorted(key for key in run_files.settings
+                             if header["settings"].get(key) != results._to_json(
+                                 run_files.settings[key]))
+            raise UserError(f"--json {str(json_path)!r} holds a different run (settings that "
+                            f"differ: {', '.join(changed) or 'none'}); choose another --output, "
+                            "or overwrite it with --force")
+        done = 0
+        if checkpoint.exists():
+            try:
+                done = results.read_checkpoint(checkpoint)["generation"]
+            except (ValueError, OSError):
+                done = 0
+        if done >= generations:
+            raise UserError(f"{str(json_path)!r} already holds this run, complete ({done} "
+                            "generations); nothing to do (--force writes it again)")
+        raise UserError(f"{str(json_path)!r} holds this run, interrupted after generation {done}:"
+                        " continue it with --resume, or start it over with --force")
+    name = existing[0]
+    raise UserError(f"{name} {str(paths[name])!r} exists and is not part of a run with these "
+                    "settings; choose another name, or overwrite it with --force")
+
+
+def _resume(run_files, paths: dict[str, Path], generations: int):
+    from suspension import results
+
+    json_path = paths["--json"]
+    if not json_path.exists():
+        raise UserError(f"--resume: no results file {str(json_path)!r} to continue from")
+    header = results.read_header(json_path)
+    if header["run"] != run_files.run:
+        changed = sorted(key for key in run_files.settings
+                         if header["settings"].get(key) != results._to_json(
+                             run_files.settings[key]))
+        raise UserError(f"--resume: the settings differ from the interrupted run's: {changed}")
+    checkpoint = run_files.resume()
+    return checkpoint
+
+
+def _feasibility(problem, last) -> tuple[str, int]:
+    """The closing words on the constraint and the exit status for a constrained run."""
+    limit = problem.travel_limit
+    if limit is None:
+        return "", 0
+    feasible = last.violation <= 0.0
+    if feasible.any():
+        return (f"; all {int(feasible.sum())} meet --travel-limit {limit:g} m (RMS travel front "
+                "and rear)"), 0
+    best = int(np.argmin(last.violation))
+    travel = problem.constraints(np.asarray(last.X[best : best + 1]))[0] + limit
+    return (f"\nno design meets --travel-limit {limit:g} m: the least-violating one (design "
+            f"{best + 1} of the final front) misses it by {last.violation[best]:.3g} m in total "
+            f"(RMS travel front {travel[0]:.4g} m, rear {travel[1]:.4g} m); the files mark it "
+            "'infeasible'"), INFEASIBLE_STATUS
+
+
 def _optimize(arguments) -> int:
     from suspension import results
-    from suspension.multiobjective import Checkpoint
 
     if arguments.pop_size < 4:
         raise UserError(f"--pop-size must be at least 4, got {arguments.pop_size}")
     if arguments.generations < 1:
         raise UserError(f"--generations must be at least 1, got {arguments.generations}")
-    json_path = arguments.json or arguments.output.with_suffix(".json")
-    if json_path == arguments.output:
-        raise UserError(f"--json and --output must be different files, both are {json_path}")
+    check.positive_int("--seed", arguments.seed, minimum=0)
+    if arguments.travel_limit is not None:
+        check.positive("--travel-limit", arguments.travel_limit, "m")
+    if arguments.resume and arguments.force:
+        raise UserError("--resume continues a run and --force starts it over: give one of them")
+    _check_common(arguments)
+    paths = _paths(arguments)
+    _check_work(arguments, arguments.pop_size)
     problem = _problem(arguments)
     settings = _settings(arguments)
-    fronts: list[results.GenerationFront] = []
-    resume_from = None
-    if arguments.resume:
-        if not json_path.exists():
-            raise UserError(f"--resume: no results file {json_path} to continue from")
-        record = results.read_json(json_path)
-        if record["settings"] != settings:
-            changed = sorted(k for k in settings if record["settings"].get(k) != settings[k])
-            raise UserError(f"--resume: the settings differ from the interrupted run's: {changed}")
-        fronts = record["generations"]
-        if record.get("checkpoint") is None:
-            raise UserError(f"--resume: {json_path} holds no checkpoint")
-        resume_from = Checkpoint.from_dict(record["checkpoint"])
-        if resume_from.number >= arguments.generations:
-            print(f"{json_path}: the run is already complete ({resume_from.number} generations)")
-            return 0
+    constraint = None
+    if arguments.travel_limit is not None:
+        constraint = (f"RMS travel_front and travel_rear <= {arguments.travel_limit!r} m "
+                      "(--travel-limit)")
+    run_files = results.RunFiles(
+        paths["--output"], paths["--json"], settings, problem.objectives, problem.variables,
+        extra={"units": {name: UNITS[name] for name in problem.objectives},
+               "constraint": constraint,
+               "violation_unit": "m (total RMS travel above the limit; 0 = feasible)"},
+        constraint=constraint)
+    owner = "suspension optimize --output " + str(arguments.output)
+    with _lock(paths["--output"], owner), _lock(paths["--json"], owner):
+        resume_from = None
+        if arguments.resume:
+            resume_from = _resume(run_files, paths, arguments.generations)
+            if resume_from.number >= arguments.generations:
+                print(f"{paths['--json']}: the run is already complete "
+                      f"({resume_from.number} generations)")
+                return _feasibility(problem, run_files.last)[1]
+        else:
+            if not arguments.force:
+                _refuse_overwrite(paths, run_files, arguments.generations)
+            run_files.start()
+        progress = None
+        if not arguments.no_progress:
+            from tqdm import tqdm
 
-    variables = problem.variables
-    progress = None
-    if not arguments.no_progress:
-        from tqdm import tqdm
+            progress = tqdm(total=arguments.generations, initial=run_files.generations,
+                            unit="gen", desc="NSGA-II", file=sys.stderr)
 
-        progress = tqdm(total=arguments.generations, initial=len(fronts), unit="gen",
-                        desc="NSGA-II", file=sys.stderr)
+        def save(record) -> None:
+            run_files.add(record)
+            if progress is not None:
+                progress.update(1)
+                progress.set_postfix(front=len(record.F))
 
-    # Each generation is formatted once and kept: rewriting both files after every generation
-    # then costs a join, not a new formatting of the whole run (quadratic in the generations).
-    text_blocks = [results.format_generation(front) for front in fronts]
-    json_items = [results.generation_json(front) for front in fronts]
-
-    def save(record) -> None:
-        front = results.GenerationFront(record.number, np.asarray(record.X), np.asarray(record.F))
-        fronts.append(front)
-        text_blocks.append(results.format_generation(front))
-        json_items.append(results.generation_json(front))
-        checkpoint = record.checkpoint.to_dict() if record.checkpoint is not None else None
-        results.write_atomically(json_path, results.format_json(
-            settings, json_items, checkpoint,
-            extra={"objective_names": list(problem.objectives), "variable_names": list(variables),
-                   "units": {name: UNITS[name] for name in problem.objectives}}))
-        results.write_atomically(arguments.output, results.format_text(
-            text_blocks, problem.objectives, variables))
-        if progress is not None:
-            progress.update(1)
-            progress.set_postfix(front=len(record.F))
-
-    try:
-        problem.optimize(arguments.pop_size, arguments.generations, arguments.seed,
-                         callback=save, crossover=arguments.crossover,
-                         mutation=arguments.mutation, resume_from=resume_from)
-    finally:
-        if progress is not None:
-            progress.close()
-    print(f"wrote {arguments.output} and {json_path} ({len(fronts)} generations, "
-          f"{len(fronts[-1].F)} designs in the final front)")
-    return 0
+        try:
+            problem.optimize(arguments.pop_size, arguments.generations, arguments.seed,
+                             callback=save, crossover=arguments.crossover,
+                             mutation=arguments.mutation, resume_from=resume_from)
+        finally:
+            if progress is not None:
+                progress.close()
+    words, status = _feasibility(problem, run_files.last)
+    print(f"wrote {arguments.output} and {paths['--json']} ({run_files.generations} generations, "
+          f"{len(run_files.last.F)} designs in the final front{words})")
+    return status
 
 
 def _evaluate(arguments) -> int:
     from suspension.comfort import comfort_class
     from suspension.objectives import objective_matrix
 
+    _check_common(arguments)
+    _check_work(arguments, 1)
     car = _car(arguments)
     design = np.array([[arguments.k3, arguments.k4, arguments.c1, arguments.c2]])
     names = ("body_acceleration", "body_acceleration_wk", "travel_front", "travel_rear",
@@ -244,6 +417,9 @@ def _evaluate(arguments) -> int:
     values = objective_matrix(design, car, _road(arguments), arguments.velocity, names,
                               method=arguments.method, duration=arguments.duration,
                               dt=arguments.dt)[0]
+    if not np.all(np.isfinite(values)):
+        raise UserError(f"the responses of this design are not finite ({values.tolist()}): its "
+                        "parameters are outside what the model can compute")
     print(f"design: k3 = {arguments.k3:g} N/m, k4 = {arguments.k4:g} N/m, "
           f"c1 = {arguments.c1:g} N s/m, c2 = {arguments.c2:g} N s/m")
     print(f"road: ISO 8608 class {arguments.roughness} at {arguments.velocity:g} m/s, "
@@ -257,18 +433,40 @@ def _evaluate(arguments) -> int:
     return 0
 
 
+def _figure_format(path: Path) -> str:
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
+
+    supported = FigureCanvasAgg(Figure()).get_supported_filetypes()
+    extension = path.suffix[1:].lower()
+    if extension not in supported:
+        raise UserError(f"--plot {str(path)!r}: the file name must end with one of "
+                        f"{', '.join('.' + name for name in sorted(supported))}, e.g. road.png")
+    return extension
+
+
 def _road_command(arguments) -> int:
+    import io
+
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    from suspension.results import write_atomically
-
+    _check_common(arguments)
     road = _road(arguments)
+    samples = int(arguments.length / arguments.step) + 1
+    if samples > ROAD_SAMPLES_LIMIT and not arguments.allow_large:
+        raise UserError(f"--length {arguments.length:g} m at --step {arguments.step:g} m is "
+                        f"{samples:,} samples (a CSV of about {samples * 45 / 1e6:.0f} MB), above "
+                        f"the limit of {ROAD_SAMPLES_LIMIT:,}; make it smaller, or write it "
+                        "anyway with --allow-large")
+    files.check_distinct({"--plot": arguments.plot, "--data": arguments.data})
+    extension = _figure_format(arguments.plot)
+    files.check_output(arguments.plot, "--plot")
+    files.check_output(arguments.data, "--data")
     x, h = road.profile()
     lines = ["x_m,height_m"] + [f"{float(xi)!r},{float(hi)!r}" for xi, hi in zip(x, h)]
-    write_atomically(arguments.data, "\n".join(lines) + "\n")
     fig, ax = plt.subplots(figsize=(10, 3))
     ax.plot(x, 1000 * h, lw=0.8)
     ax.set_xlabel("distance x (m)")
@@ -277,18 +475,16 @@ def _road_command(arguments) -> int:
                  f"{arguments.min_wavelength:g}-{arguments.max_wavelength:g} m, "
                  f"RMS {1000 * road.rms_height:.2f} mm")
     fig.tight_layout()
-    arguments.plot.parent.mkdir(parents=True, exist_ok=True)
-    temporary = arguments.plot.with_name(f".{arguments.plot.stem}.tmp{arguments.plot.suffix}")
+    figure = io.BytesIO()
     try:
-        fig.savefig(temporary, dpi=120)
-        temporary.replace(arguments.plot)
+        fig.savefig(figure, dpi=120, format=extension)
     finally:
-        temporary.unlink(missing_ok=True)
         plt.close(fig)
+    files.write_atomically(arguments.data, "\n".join(lines) + "\n", name="--data")
+    files.write_atomically(arguments.plot, figure.getvalue(), name="--plot")
     print(f"wrote {arguments.plot} and {arguments.data} ({x.size} points, "
           f"RMS height {1000 * road.rms_height:.3f} mm)")
     return 0
-
 
 COMMANDS = {"optimize": _optimize, "evaluate": _evaluate, "road": _road_command}
 
@@ -299,12 +495,14 @@ def main(argv: Sequence[str] | None = None) -> int:
     arguments = parser.parse_args(argv)
     try:
         return COMMANDS[arguments.command](arguments)
-    except (UserError, ValueError) as error:
-        parser.exit(2, f"suspension {arguments.command}: error: {error}\n")
+    except (UserError, ValueError, IntegrationError, OSError) as error:
+        message = " ".join(str(error).split())  # one line
+        parser.exit(2, f"suspension {arguments.command}: error: {message}\n")
+    except MemoryError:
+        parser.exit(2, f"suspension {arguments.command}: error: out of memory; make the "
+                       "population, --duration / --dt or the road smaller\n")
     except KeyboardInterrupt:
         parser.exit(130, "interrupted; continue with --resume\n")
-    except OSError as error:
-        parser.exit(2, f"suspension {arguments.command}: error: {error}\n")
     return 0
 
 

@@ -20,13 +20,13 @@ Usage::
 from __future__ import annotations
 
 import argparse
-import os
 import re
 import sys
-import tempfile
 from pathlib import Path
 
 import nbformat
+
+from suspension.files import write_atomically
 
 BEGIN = "### BEGIN SOLUTION"
 END = "### END SOLUTION"
@@ -86,19 +86,6 @@ def render(notebook: nbformat.NotebookNode) -> str:
     return nbformat.writes(notebook, version=4) + "\n"
 
 
-def write_atomically(path: Path, text: str) -> None:
-    """Write ``text`` to ``path`` through a temporary file in the same folder."""
-    path.parent.mkdir(parents=True, exist_ok=True)
-    handle, temporary = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(handle, "w", encoding="utf-8") as stream:
-            stream.write(text)
-        os.replace(temporary, path)
-    except BaseException:
-        Path(temporary).unlink(missing_ok=True)
-        raise
-
-
 def generate(solutions: Path, exercises: Path, check: bool = False) -> list[Path]:
     """Write (or, with ``check``, compare) one exercise notebook per solution notebook.
 
@@ -117,7 +104,7 @@ def generate(solutions: Path, exercises: Path, check: bool = False) -> list[Path
         if current != text:
             stale.append(target)
             if not check:
-                write_atomically(target, text)
+                write_atomically(target, text, name="exercise notebook")
     expected = {source.name for source in solutions.glob("*.ipynb")}
     orphans = [p for p in sorted(exercises.glob("*.ipynb")) if p.name not in expected]
     if not check:

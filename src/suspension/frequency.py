@@ -264,11 +264,7 @@ def _responses_chunk(model: _Model, omega: np.ndarray, Q: np.ndarray, rows) -> n
 
 
 def _check_velocity(velocity, road):
-    if velocity is None:
-        velocity = getattr(road, "velocity", None)
-        if velocity is None:
-            raise ValueError("velocity (m/s, > 0) is needed for a HarmonicRoad")
-    return check.positive("velocity", velocity, "m/s")
+    return check.velocity(velocity, getattr(road, "velocity", None))
 
 
 def _check_weighting(weighting, outputs: tuple[str, ...]) -> dict:
@@ -330,7 +326,7 @@ def batched_frequency_response(
     frequencies = check.finite_array("frequencies_hz", frequencies_hz).ravel()
     names = _check_outputs(outputs, model.outputs)
     delayed = wheelbase_delay and velocity is not None and model.wheelbase is not None
-    v = check.positive("velocity", velocity, "m/s") if delayed else None
+    v = check.velocity(velocity) if delayed else None
     rows = [model.outputs.index(name) for name in names]
     omega = 2.0 * np.pi * frequencies
     N = model.K.shape[0]

@@ -190,7 +190,7 @@ class HalfCar:
 
     def rear_delay(self, velocity: float) -> float:
         """Time (s) by which the rear tyre follows the front one at ``velocity`` (m/s)."""
-        return self.wheelbase / check.positive("velocity", velocity, "m/s")
+        return self.wheelbase / check.velocity(velocity)
 
     @property
     def design(self) -> np.ndarray:

@@ -66,6 +66,12 @@ MIN_FACTOR = 0.2
 MAX_FACTOR = 10.0
 
 
+#: Default bound on the steps (accepted and rejected) of one :func:`solve_rk45` run. A 10 s
+#: half-car run on the paper's road takes about 3 700 (some 4 s); 100 000 allows runs 25 times
+#: longer and stops a stiff design (``k3 = 1e12 N/m`` needs millions) after a couple of minutes.
+MAX_ATTEMPTS = 100_000
+
+
 class IntegrationError(RuntimeError):
     """The adaptive integrator could not continue (the step size fell to round-off level)."""
 
@@ -501,6 +507,8 @@ def solve_rk45(
     atol=1e-9,
     max_step: float = np.inf,
     first_step: float | None = None,
+    *,
+    max_attempts: int = MAX_ATTEMPTS,
 ) -> Solution:
     """Integrate ``dy/dt = fun(t, y)`` with the adaptive Dormand-Prince 5(4) method.
 
@@ -529,6 +537,11 @@ def solve_rk45(
         Largest allowed step, s (default unlimited).
     first_step : float, optional
         Size of the first step, s; default chosen by :func:`initial_step`.
+    max_attempts : int
+        Bound on the work: at most this many steps are tried (accepted and rejected together,
+        ``n_stages`` evaluations of ``fun`` each). An explicit method on a stiff system (a very
+        stiff spring) needs steps far shorter than the motion it resolves; the bound turns an
+        hours-long run into a clear error. Default :data:`MAX_ATTEMPTS`.
 
     Returns
     -------
@@ -539,9 +552,11 @@ def solve_rk45(
     Raises
     ------
     IntegrationError
-        If the step size falls below round-off level (a singular or extremely stiff problem).
+        If the step size falls below round-off level (a singular or extremely stiff problem),
+        or the run needs more than ``max_attempts`` steps.
     """
     t0, t1, y = _check_problem(fun, t_span, y0)
+    max_attempts = check.positive_int("max_attempts", max_attempts, minimum=1)
     rtol = check.as_real("rtol", rtol)
     if rtol < 100.0 * np.finfo(float).eps:
         raise ValueError(f"rtol must be at least 100 * machine epsilon (2.2e-14), got {rtol!r}")
@@ -578,6 +593,13 @@ def solve_rk45(
         h_abs = min(max(h_abs, min_step), max_step)
         rejected = False
         while True:
+            if len(steps) + n_rejected >= max_attempts:
+                raise IntegrationError(
+                    f"the adaptive RK45 run took {max_attempts} steps (max_attempts) and reached "
+                    f"only t = {t:.3g} s of {t1:g} s, with steps of {h_abs:.2g} s: the system is "
+                    "too stiff for an explicit method; use method 'exact' (the exact "
+                    "discretization of a linear system), or raise max_attempts"
+                )
             if h_abs < min_step:
                 raise IntegrationError(
                     f"step size {h_abs:.3g} s fell below round-off level at t = {t!r} s"

@@ -1124,31 +1124,41 @@ def _readonly(array: np.ndarray) -> np.ndarray:
 
 @dataclass(frozen=True)
 class Generation:
-    """What one generation of :func:`nsga2` leaves in the history.
+    """What one generation of :func:`nsga2` leaves in the history (and a results file holds).
 
     Attributes
     ----------
     number : int
         1 for the initial random population, then 2, 3, ...
-    n_evaluations : int
-        Designs evaluated so far (all generations up to this one).
     X : ndarray, shape (n_front, n_var)
         Designs of the first front of the population after survival.
     F : ndarray, shape (n_front, n_obj)
         Their objective values, ready for :func:`hypervolume` or :func:`igd`.
     violation : ndarray, shape (n_front,)
-        Their total constraint violation (all zero without constraints).
+        Their total constraint violation (all zero without constraints, the default).
+    n_evaluations : int or None
+        Designs evaluated so far (all generations up to this one); None when not known (a
+        generation read back from the paper's text file).
     checkpoint : Checkpoint
         The whole state after this generation, from which ``nsga2(..., resume_from=...)``
         continues the run exactly.
     """
 
     number: int
-    n_evaluations: int
     X: np.ndarray
     F: np.ndarray
-    violation: np.ndarray
+    violation: np.ndarray | None = None
+    n_evaluations: int | None = None
     checkpoint: "Checkpoint | None" = None
+
+    def __post_init__(self) -> None:
+        if self.violation is None:
+            object.__setattr__(self, "violation", _readonly(np.zeros(len(self.F))))
+
+    @property
+    def generation(self) -> int:
+        """The generation's number (the name the results files use), same as ``number``."""
+        return self.number
 
 
 @dataclass(frozen=True)

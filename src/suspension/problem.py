@@ -122,7 +122,7 @@ class SuspensionProblem:
             if velocity is None:
                 raise ValueError("velocity (m/s, > 0) is needed for a road without its own")
             object.__setattr__(self, "velocity", velocity)
-        object.__setattr__(self, "velocity", check.positive("velocity", self.velocity, "m/s"))
+        object.__setattr__(self, "velocity", check.velocity(self.velocity))
         bounds = default_bounds(self.car, self.variables) if self.bounds is None else self.bounds
         bounds = check.finite_array("bounds", bounds, ndim=2)
         if bounds.shape != (len(self.variables), 2):

@@ -228,11 +228,7 @@ def _sum_of_cosines(x, wavenumbers, amplitudes, phases, derivative: bool = False
 
 
 def _velocity(value: object, default: float | None = None) -> float:
-    if value is None:
-        if default is None:
-            raise ValueError("velocity (m/s, > 0) is needed to turn distance into time")
-        return default
-    return check.positive("velocity", value, "m/s")
+    return check.velocity(value, default)
 
 
 def _wheelbase(value: object) -> float:
@@ -422,7 +418,7 @@ class RandomRoad:
         step = check.positive("step", self.step, "m")
         shortest = check.positive("min_wavelength", self.min_wavelength, "m")
         longest = check.positive("max_wavelength", self.max_wavelength, "m")
-        velocity = check.positive("velocity", self.velocity, "m/s")
+        velocity = check.velocity(self.velocity)
         seed = check.positive_int("seed", self.seed, minimum=0)
         if shortest >= longest:
             raise ValueError(
@@ -584,7 +580,36 @@ class RandomRoad:
             periods = self.length / self.step
             if abs(periods - round(periods)) <= 1e-9 * periods:
                 return x, self._profile_by_fft(round(periods))
+            return x, self._profile_by_czt(count)
         return self.harmonics.profile(x)
+
+    def _profile_by_czt(self, count: int, block: int = 1 << 14) -> np.ndarray:
+        """Heights at ``x_k = k step``, ``k = 0 ... count - 1``, by chirp z-transforms.
+
+        With ``w = exp(j 2 pi step / length)`` the sum is ``Re sum_i c_i w^(i k)``: a z-transform
+        on an arc of the unit circle, which Bluestein's algorithm computes by FFTs in
+        ``O((N + harmonics) log)`` whatever the ratio ``length / step`` (the FFT of
+        :meth:`_profile_by_fft` needs it to be an integer). Samples go in blocks of ``block``
+        with the phase ``i k0 step / length`` of each block's start reduced to whole turns
+        first, so that round-off does not grow with the distance.
+        """
+        import scipy.signal
+
+        index = np.rint(self.wavenumbers * self.length).astype(int)
+        first = index[0]
+        coefficients = np.zeros(index[-1] - first + 1, dtype=complex)
+        np.add.at(coefficients, index - first, self.amplitudes * np.exp(1j * self.phases))
+        ratio = self.step / self.length
+        block = min(block, count)
+        transform = scipy.signal.CZT(coefficients.size, m=block, w=np.exp(2j * np.pi * ratio))
+        m, j = np.arange(coefficients.size), np.arange(block)
+        heights = np.empty(count)
+        for k0 in range(0, count, block):
+            start = np.exp(2j * np.pi * np.mod(m * k0 * ratio, 1.0))
+            part = transform(coefficients * start)
+            part *= np.exp(2j * np.pi * np.mod(first * (k0 + j) * ratio, 1.0))
+            heights[k0 : k0 + block] = part.real[: count - k0]
+        return heights
 
     def _profile_by_fft(self, samples: int) -> np.ndarray:
         """Heights at ``x_k = k length / samples``, ``k = 0 ... samples``, by one inverse FFT.

@@ -327,7 +327,7 @@ def simulate(
         velocity = getattr(road, "velocity", None)
         if velocity is None:
             raise ValueError("velocity (m/s, > 0) is needed for a road without its own velocity")
-    velocity = check.positive("velocity", velocity, "m/s")
+    velocity = check.velocity(velocity)
     duration = check.positive("duration", duration, "s")
     dt = check.positive("dt", dt, "s")
     if dt > duration:

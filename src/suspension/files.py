@@ -1,0 +1,241 @@
+"""Writing files safely: the package's one atomic writer, appends, output checks and run locks.
+
+Every file the package writes goes through :func:`write_atomically` (or :func:`append` for a
+record that grows). The rules, the same for every command:
+
+* A **symlink** is followed: its target is written, atomically, through a temporary file in the
+  *target's* folder (``os.replace`` only renames within one file system). The link stays a link.
+* An existing **non-regular file** (a FIFO, a device such as ``/dev/full``, a folder) is refused
+  with a ``ValueError`` before anything is written (:func:`check_output`).
+* New files get the mode the **umask** gives (``0o666 & ~umask``), like any program's output; a
+  file that exists keeps its mode.
+* A temporary file is named ``.NAME.PID.tmp``. One left behind by a killed run (its process no
+  longer exists) is removed the next time a file of that folder is written
+  (:func:`remove_stale_temporaries`).
+* :class:`RunLock` holds an exclusive lock for a run's lifetime, so that a second run on the same
+  output fails at once with a message naming the first.
+"""
+
+from __future__ import annotations
+
+import errno
+import fcntl
+import json
+import os
+import re
+import stat
+import time
+from collections.abc import Iterable
+from pathlib import Path
+
+_TEMPORARY = re.compile(r"^\..+\.(\d+)\.tmp$")
+
+
+def resolve(path: Path | str) -> Path:
+    """The file that writing ``path`` really changes: symlinks followed, made absolute."""
+    return Path(os.path.realpath(Path(path).expanduser()))
+
+
+def check_output(path: Path | str, name: str = "output") -> Path:
+    """Check that ``path`` can be written as a regular file; return the file it resolves to.
+
+    Refused (``ValueError`` naming ``name`` and the path): an existing FIFO, device, socket or
+    folder; a folder that cannot be created or written; an existing file that cannot be written.
+    Nothing is created or changed.
+    """
+    target = resolve(path)
+    shown = f"{name} {str(path)!r}"
+    if target.exists() or target.is_symlink():
+        mode = target.stat().st_mode if target.exists() else 0
+        if stat.S_ISDIR(mode):
+            raise ValueError(f"{shown} is a folder; give a file name")
+        if not stat.S_ISREG(mode):
+            raise ValueError(f"{shown} is not a regular file (a FIFO, device or socket); "
+                             "write to a regular file")
+        if not os.access(target, os.W_OK):
+            raise ValueError(f"{shown} is not writable")
+    folder = target.parent
+    while not folder.exists():  # the folder will be created: its nearest existing ancestor
+        folder = folder.parent
+    if not folder.is_dir():
+        raise ValueError(f"{shown}: {str(folder)!r} is not a folder")
+    if not os.access(folder, os.W_OK | os.X_OK):
+        raise ValueError(f"{shown}: the folder {str(folder)!r} is not writable")
+    return target
+
+
+def check_distinct(paths: dict[str, Path | str]) -> None:
+    """``ValueError`` if two of the named output paths are the same file (after symlinks)."""
+    seen: dict[Path, str] = {}
+    for name, path in paths.items():
+        target = resolve(path)
+        if target in seen:
+            raise ValueError(f"{seen[target]} and {name} are the same file {str(target)!r}; "
+                             "give them different names")
+        seen[target] = name
+
+
+def _process_exists(pid: int) -> bool:
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:
+        return True
+    return True
+
+
+def remove_stale_temporaries(folder: Path | str) -> list[Path]:
+    """Remove the temporary files (``.NAME.PID.tmp``) of processes that no longer exist.
+
+    Returns the removed paths. Temporary files of running processes are left alone.
+    """
+    removed = []
+    try:
+        entries = list(os.scandir(folder))
+    except OSError:
+        return removed
+    for entry in entries:
+        match = _TEMPORARY.match(entry.name)
+        if match and int(match.group(1)) != os.getpid() and not _process_exists(
+            int(match.group(1))
+        ):
+            try:
+                os.unlink(entry.path)
+                removed.append(Path(entry.path))
+            except FileNotFoundError:
+                pass
+    return removed
+
+
+def _umask() -> int:
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask
+
+
+def _fsync_folder(folder: Path) -> None:
+    descriptor = os.open(folder, os.O_RDONLY)
+    try:
+        os.fsync(descriptor)
+    finally:
+        os.close(descriptor)
+
+
+def write_atomically(path: Path | str, data: str | bytes, *, name: str = "output") -> Path:
+    """Write ``data`` to ``path`` so that a reader sees the old file or the new one, never half.
+
+    The text (UTF-8) or bytes go to a temporary file in the folder of the file ``path``
+    resolves to (a symlink's target is written, the link kept), are flushed to disk, and the
+    temporary file is renamed over the target. A new file gets the umask's mode, an existing
+    one keeps its mode. Refuses a FIFO, device or folder (see :func:`check_output`) before
+    writing. Stale temporary files of killed runs in that folder are removed first.
+
+    Returns
+    -------
+    Path
+        The file written (symlinks resolved).
+    """
+    target = check_output(path, name)
+    folder = target.parent
+    folder.mkdir(parents=True, exist_ok=True)
+    remove_stale_temporaries(folder)
+    mode = (target.stat().st_mode & 0o7777) if target.exists() else 0o666 & ~_umask()
+    temporary = folder / f".{target.name}.{os.getpid()}.tmp"
+    payload = data.encode("utf-8") if isinstance(data, str) else data
+    try:
+        descriptor = os.open(temporary, os.O_WRONLY | os.O_CREAT | os.O_TRUNC, 0o600)
+        with os.fdopen(descriptor, "wb") as stream:
+            stream.write(payload)
+            stream.flush()
+            os.fchmod(stream.fileno(), mode)
+            os.fsync(stream.fileno())
+        os.replace(temporary, target)
+    except BaseException:
+        temporary.unlink(missing_ok=True)
+        raise
+    _fsync_folder(folder)
+    return target
+
+
+def append(path: Path | str, text: str, *, sync: bool = True) -> None:
+    """Append ``text`` (UTF-8) to ``path`` and flush it to disk (``fsync``) when ``sync``.
+
+    The cost does not depend on the size of the file. The file must exist (create it with
+    :func:`write_atomically`).
+    """
+    with open(path, "ab") as stream:
+        stream.write(text.encode("utf-8"))
+        stream.flush()
+        if sync:
+            os.fsync(stream.fileno())
+
+
+def truncate(path: Path | str, size: int) -> None:
+    """Cut ``path`` to its first ``size`` bytes and flush it to disk."""
+    with open(path, "r+b") as stream:
+        stream.truncate(size)
+        stream.flush()
+        os.fsync(stream.fileno())
+
+
+class RunLock:
+    """An exclusive lock held for a run's lifetime (``with RunLock(path, owner): ...``).
+
+    The lock is an advisory ``flock`` on the file ``path`` (created with the umask's mode),
+    which records who holds it (``owner``, the process id and the start time). A second
+    :class:`RunLock` on the same file, from any process, fails at once with a ``ValueError``
+    that names the holder. The lock ends with the ``with`` block or the process (even a killed
+    one: the kernel releases it), and the file is removed when the block ends.
+    """
+
+    def __init__(self, path: Path | str, owner: str = "") -> None:
+        self.path = Path(path)
+        self.owner = owner
+        self._descriptor: int | None = None
+
+    def __enter__(self) -> RunLock:
+        self.path.parent.mkdir(parents=True, exist_ok=True)
+        while True:
+            descriptor = os.open(self.path, os.O_RDWR | os.O_CREAT, 0o666)
+            try:
+                fcntl.flock(descriptor, fcntl.LOCK_EX | fcntl.LOCK_NB)
+            except OSError as error:
+                os.close(descriptor)
+                if error.errno not in (errno.EWOULDBLOCK, errno.EACCES):
+                    raise
+                raise ValueError(f"another run is writing these files: {self.holder()}; "
+                                 f"wait for it to finish (lock {str(self.path)!r})") from None
+            try:  # the holder may have removed the file between our open and our lock
+                same = os.fstat(descriptor).st_ino == os.stat(self.path).st_ino
+            except FileNotFoundError:
+                same = False
+            if same:
+                break
+            os.close(descriptor)
+        record = {"pid": os.getpid(), "started": time.strftime("%Y-%m-%d %H:%M:%S"),
+                  "owner": self.owner}
+        os.ftruncate(descriptor, 0)
+        os.pwrite(descriptor, (json.dumps(record) + "\n").encode("utf-8"), 0)
+        self._descriptor = descriptor
+        return self
+
+    def holder(self) -> str:
+        """Who holds the lock, as written in the lock file (or ``"unknown"``)."""
+        try:
+            record = json.loads(self.path.read_text(encoding="utf-8"))
+            return f"process {record['pid']} ({record['owner']}, started {record['started']})"
+        except (OSError, ValueError, KeyError, TypeError):
+            return "unknown"
+
+    def __exit__(self, *exception) -> None:
+        if self._descriptor is not None:
+            self.path.unlink(missing_ok=True)
+            os.close(self._descriptor)  # releases the flock
+            self._descriptor = None
+
+
+def removed_stale(folders: Iterable[Path]) -> None:
+    """Remove stale temporary files in each of ``folders`` (see :func:`remove_stale_temporaries`)."""
+    for folder in folders:
+        remove_stale_temporaries(folder)
