@@ -29,12 +29,11 @@ BLAS runs single-threaded (``OPENBLAS_NUM_THREADS=1`` unless set), as in bench/e
 
 With ``--file-cost`` it measures instead what the command line's results files cost per
 generation, for runs of 100, 400 and 800 generations (population 100, frequency method):
-``suspension optimize`` is run in a subprocess and timed, beside the same optimization with no
-files (``SuspensionProblem().optimize`` in a subprocess too); the difference per generation is
-the files' cost. It must not grow with the number of generations (before issue 11 both files were
-rewritten in full, with fsync, after every generation: quadratic). ``--source DIR`` adds the
-same measurement for another checkout's ``src`` folder (e.g. the code before a change), side by
-side in the same run.
+``suspension optimize`` runs in a subprocess and every call of its per-generation callback (which
+writes the files) is timed. The cost must not grow with the number of generations (before issue
+11 both files were rewritten in full, with fsync, after every generation: quadratic in the run).
+``--source DIR`` adds the same measurement for another checkout's ``src`` folder (e.g. the code
+before a change), side by side in the same run.
 
 Usage::
 
@@ -50,6 +49,7 @@ for _variable in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
     os.environ.setdefault(_variable, "1")
 
 import argparse  # noqa: E402
+import json  # noqa: E402
 import subprocess  # noqa: E402
 import sys  # noqa: E402
 import tempfile  # noqa: E402
@@ -116,43 +116,60 @@ def timed_run(problem: SuspensionProblem, budget: float | None):
     return time.perf_counter() - start, result
 
 
-BARE_RUN = ("import sys; from suspension.problem import SuspensionProblem; "
-            "SuspensionProblem().optimize(100, int(sys.argv[1]), seed=0)")
+# Run in a subprocess with a given source folder first on the import path: time every call of
+# the command line's per-generation callback (the writing of the results files), whatever code
+# the command line has, by wrapping the callback it hands to SuspensionProblem.optimize.
+FILE_COST_DRIVER = """
+import json, sys, time
+from suspension import cli, problem
+seconds = []
+real_optimize = problem.SuspensionProblem.optimize
+def optimize(self, *arguments, callback=None, **options):
+    def timed(record):
+        start = time.perf_counter()
+        stop = callback(record)
+        seconds.append(time.perf_counter() - start)
+        return stop
+    return real_optimize(self, *arguments, callback=timed, **options)
+problem.SuspensionProblem.optimize = optimize
+start = time.perf_counter()
+cli.main(["optimize", "--pop-size", "100", "--generations", sys.argv[1], "--seed", "0",
+          "--no-progress", "--output", sys.argv[2]])
+print(json.dumps({"total": time.perf_counter() - start, "files": seconds}))
+"""
 
 
-def _timed_subprocess(command: list[str], source: Path) -> float:
-    """Wall time of one subprocess run with ``source`` first on the import path."""
+def _file_cost_run(count: int, source: Path) -> dict:
+    """Total time and per-generation file-writing times of one CLI run of ``count`` generations."""
     environment = dict(os.environ, PYTHONPATH=str(source))
-    start = time.perf_counter()
-    subprocess.run(command, check=True, env=environment, capture_output=True)
-    return time.perf_counter() - start
+    with tempfile.TemporaryDirectory() as folder:
+        completed = subprocess.run(
+            [sys.executable, "-c", FILE_COST_DRIVER, str(count), str(Path(folder) / "run.txt")],
+            check=True, env=environment, capture_output=True, text=True)
+    return json.loads(completed.stdout.splitlines()[-1])
 
 
 def file_cost(generations: list[int], sources: dict[str, Path]) -> int:
     """Per-generation cost of the results files, for each source folder and run length."""
-    print(f"suspension optimize --pop-size 100 --generations N --seed 0 (frequency method), "
-          f"against the same optimization with no files; one run each")
-    header = (f"{'code':10s} {'N':>5s} {'CLI (s)':>9s} {'no files (s)':>13s} "
-              f"{'files per generation':>22s}")
+    print("suspension optimize --pop-size 100 --generations N --seed 0 (frequency method); "
+          "time spent writing the results files after each generation")
+    header = (f"{'code':8s} {'N':>5s} {'run (s)':>9s} {'files (s)':>10s} {'per generation':>15s} "
+              f"{'median, last 50':>16s}")
     print(header)
     print("-" * len(header))
-    per_generation = {}
-    for label, source in sources.items():
-        for count in generations:
-            with tempfile.TemporaryDirectory() as folder:
-                cli = _timed_subprocess(
-                    [sys.executable, "-m", "suspension", "optimize", "--pop-size", "100",
-                     "--generations", str(count), "--seed", "0", "--no-progress",
-                     "--output", str(Path(folder) / "run.txt")], source)
-            bare = _timed_subprocess([sys.executable, "-c", BARE_RUN, str(count)], source)
-            cost = (cli - bare) / count
-            per_generation[label, count] = cost
-            print(f"{label:10s} {count:5d} {cli:9.2f} {bare:13.2f} {1e3 * cost:19.2f} ms")
+    last = {}
+    for count in generations:
+        for label, source in sources.items():
+            run = _file_cost_run(count, source)
+            seconds = np.array(run["files"])
+            last[label, count] = float(np.median(seconds[-50:]))
+            print(f"{label:8s} {count:5d} {run['total']:9.2f} {seconds.sum():10.2f} "
+                  f"{1e3 * seconds.mean():12.2f} ms {1e3 * last[label, count]:13.2f} ms")
     print()
     for label in sources:
-        first, last = per_generation[label, generations[0]], per_generation[label, generations[-1]]
-        print(f"{label}: files per generation at N = {generations[-1]} / at N = {generations[0]}:"
-              f" {last / first if first > 0 else float('nan'):.2f}")
+        ratio = last[label, generations[-1]] / last[label, generations[0]]
+        print(f"{label}: per-generation file cost at the end of a {generations[-1]}-generation "
+              f"run / of a {generations[0]}-generation run (medians of the last 50): {ratio:.2f}")
     return 0
 
 

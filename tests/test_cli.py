@@ -5,6 +5,7 @@ from __future__ import annotations
 import json
 import os
 import signal
+import stat
 import subprocess
 import sys
 import time
@@ -156,3 +157,293 @@ def test_installed_script_runs():
     script = os.path.join(os.path.dirname(sys.executable), "suspension")
     process = subprocess.run([script, "--help"], capture_output=True, text=True)
     assert process.returncode == 0 and "optimize" in process.stdout
+
+
+# ------------------------------------------------------------------ issue 11: results you can trust
+
+TINY = ["--pop-size", "12", "--generations", "3", "--seed", "1", "--no-progress"]
+
+
+def python_cli(*arguments, **options):
+    return subprocess.run([sys.executable, "-m", "suspension", *arguments], capture_output=True,
+                          text=True, **options)
+
+
+def test_an_infeasible_result_is_marked_everywhere_with_its_own_exit_status(tmp_path):
+    output = tmp_path / "r.txt"
+    process = python_cli("optimize", *TINY, "--travel-limit", "0.0005", "--output", str(output))
+    assert process.returncode == cli.INFEASIBLE_STATUS == 3, process.stderr
+    last = process.stdout.strip().splitlines()[-1]
+    assert last.startswith("no design meets --travel-limit 0.0005 m: the least-violating one")
+    assert "misses it by" in last
+    fronts, _, _ = results.read_text(output)
+    assert np.all(fronts[-1].violation > 0)
+    markers = [line for line in output.read_text().splitlines()
+               if line.startswith(results.INFEASIBLE)]
+    assert len(markers) == sum(len(front.F) for front in fronts)
+    record = results.read_json(tmp_path / "r.json")
+    assert all(np.all(g.violation > 0) for g in record["generations"])
+    np.testing.assert_array_equal(record["generations"][-1].violation, fronts[-1].violation)
+    assert "--travel-limit" in record["constraint"]
+
+
+def test_a_feasible_constrained_result_says_so_and_exits_0(tmp_path, capsys):
+    output = tmp_path / "r.txt"
+    assert cli.main(["optimize", *TINY, "--travel-limit", "0.5", "--output", str(output)]) == 0
+    assert "meet --travel-limit 0.5 m" in capsys.readouterr().out
+    assert not [line for line in output.read_text().splitlines()
+                if line.startswith(results.INFEASIBLE)]
+    assert all(np.all(g.violation == 0) for g in results.read_json(tmp_path / "r.json")
+               ["generations"])
+
+
+def test_a_symlinked_output_writes_its_target(tmp_path):
+    store = tmp_path / "store"
+    store.mkdir()
+    (store / "real.txt").write_text("old")
+    link = tmp_path / "link.txt"
+    link.symlink_to(store / "real.txt")
+    assert cli.main(["optimize", *TINY, "--output", str(link), "--force"]) == 0
+    assert link.is_symlink()
+    assert results.read_text(store / "real.txt")[0][-1].number == 3
+    assert not [p for p in os.listdir(store) if p.endswith(".tmp")]
+
+
+@pytest.mark.parametrize("kind", ["fifo", "device", "folder"])
+def test_non_regular_outputs_are_refused_before_any_work(tmp_path, kind, monkeypatch, capsys):
+    if kind == "fifo":
+        target = tmp_path / "pipe.txt"
+        os.mkfifo(target)
+    elif kind == "device":
+        target = "/dev/null"
+    else:
+        target = tmp_path / "folder.txt"
+        target.mkdir()
+
+    def no_work(*arguments, **options):
+        raise AssertionError("the optimization started")
+
+    monkeypatch.setattr(SuspensionProblem, "optimize", no_work)
+    with pytest.raises(SystemExit) as exit_info:
+        cli.main(["optimize", *TINY, "--output", str(target), "--json", str(tmp_path / "r.json")])
+    assert exit_info.value.code == 2
+    error = capsys.readouterr().err
+    assert "--output" in error and len(error.strip().splitlines()) == 1
+    if kind == "fifo":
+        assert stat.S_ISFIFO(os.stat(target).st_mode)
+    assert not (tmp_path / "r.json").exists()
+
+
+def test_device_refused_by_the_road_command_too(tmp_path):
+    process = python_cli("road", "--plot", str(tmp_path / "r.png"), "--data", "/dev/null")
+    assert process.returncode == 2 and "not a regular file" in process.stderr
+    assert stat.S_ISCHR(os.stat("/dev/null").st_mode)
+
+
+def test_result_files_follow_the_umask(tmp_path):
+    output = tmp_path / "r.txt"
+    for umask in (0o022, 0o002):
+        for path in tmp_path.iterdir():
+            path.unlink()
+        python_cli("optimize", *TINY, "--output", str(output), check=True,
+                   preexec_fn=lambda umask=umask: os.umask(umask))
+        python_cli("road", "--plot", str(tmp_path / "r.png"), "--data", str(tmp_path / "r.csv"),
+                   check=True, preexec_fn=lambda umask=umask: os.umask(umask))
+        for name in ("r.txt", "r.json", "r.checkpoint.json", "r.png", "r.csv"):
+            assert stat.S_IMODE((tmp_path / name).stat().st_mode) == 0o666 & ~umask, name
+
+
+def test_a_second_run_does_not_overwrite_the_first(tmp_path, capsys):
+    output = tmp_path / "r.txt"
+    assert cli.main(["optimize", *TINY, "--output", str(output)]) == 0
+    first = output.read_bytes(), (tmp_path / "r.json").read_bytes()
+    capsys.readouterr()
+    for arguments, message in [
+        (TINY, "already holds this run, complete"),
+        (["--seed", "9", *TINY[:4], "--no-progress"], "holds a different run (settings that "
+                                                       "differ: seed)"),
+    ]:
+        with pytest.raises(SystemExit) as exit_info:
+            cli.main(["optimize", *arguments, "--output", str(output)])
+        assert exit_info.value.code == 2
+        assert message in capsys.readouterr().err
+        assert (output.read_bytes(), (tmp_path / "r.json").read_bytes()) == first
+    assert cli.main(["optimize", *TINY[:4], "--seed", "9", "--no-progress", "--output",
+                     str(output), "--force"]) == 0
+    assert output.read_bytes() != first[0]
+
+
+def test_an_interrupted_run_is_not_restarted_without_resume(tmp_path, monkeypatch, capsys):
+    output = tmp_path / "r.txt"
+    real_add = results.RunFiles.add
+
+    def interrupt(self, generation):
+        real_add(self, generation)
+        if generation.number == 2:
+            raise KeyboardInterrupt
+
+    monkeypatch.setattr(results.RunFiles, "add", interrupt)
+    with pytest.raises(SystemExit):
+        cli.main(["optimize", *SMALL, "--output", str(output)])
+    monkeypatch.undo()
+    capsys.readouterr()
+    with pytest.raises(SystemExit) as exit_info:
+        cli.main(["optimize", *SMALL, "--output", str(output)])
+    assert exit_info.value.code == 2
+    assert "interrupted after generation 2: continue it with --resume" in capsys.readouterr().err
+
+
+def test_a_concurrent_run_on_the_same_output_fails_at_once(tmp_path):
+    output = tmp_path / "r.txt"
+    first = subprocess.Popen([sys.executable, "-m", "suspension", "optimize", "--pop-size", "40",
+                              "--generations", "100000", "--no-progress", "--output", str(output)],
+                             stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    try:
+        deadline = time.monotonic() + 60
+        while not results.checkpoint_path(tmp_path / "r.json").exists():
+            assert time.monotonic() < deadline and first.poll() is None
+            time.sleep(0.05)
+        start = time.monotonic()
+        second = python_cli("optimize", "--pop-size", "40", "--generations", "100000",
+                            "--no-progress", "--output", str(output), "--force", timeout=60)
+        assert time.monotonic() - start < 30
+        assert second.returncode == 2
+        assert f"another run is writing these files: process {first.pid}" in second.stderr
+        assert "Traceback" not in second.stderr
+        assert first.poll() is None  # the first run goes on undisturbed
+        record = results.read_json(tmp_path / "r.json")
+        assert record["settings"]["seed"] == 0
+    finally:
+        first.send_signal(signal.SIGKILL)
+        first.wait(timeout=30)
+
+
+def test_sigkill_then_resume_equals_uninterrupted(tmp_path):
+    """A real process killed at whatever point (even mid-append), then resumed."""
+    arguments = ["--pop-size", "40", "--generations", "40", "--seed", "4", "--no-progress"]
+    whole, part = tmp_path / "whole.txt", tmp_path / "part.txt"
+    python_cli("optimize", *arguments, "--output", str(whole), check=True)
+    process = subprocess.Popen([sys.executable, "-m", "suspension", "optimize", *arguments,
+                                "--output", str(part)], stdout=subprocess.PIPE,
+                               stderr=subprocess.PIPE)
+    checkpoint = results.checkpoint_path(tmp_path / "part.json")
+    deadline = time.monotonic() + 60
+    while not checkpoint.exists() and time.monotonic() < deadline:
+        time.sleep(0.01)
+    time.sleep(0.3)
+    process.send_signal(signal.SIGKILL)
+    process.communicate(timeout=60)
+    resumed = python_cli("optimize", *arguments, "--output", str(part), "--resume")
+    assert resumed.returncode == 0, resumed.stderr
+    assert part.read_bytes() == whole.read_bytes()
+    assert (tmp_path / "part.json").read_bytes() == (tmp_path / "whole.json").read_bytes()
+    assert not [p for p in os.listdir(tmp_path) if p.endswith((".tmp", ".lock"))]
+
+
+@pytest.mark.parametrize(
+    ("arguments", "message"),
+    [
+        (["optimize", "--output", "r.txt", "--json", "{dir}/r.txt"], "--json must end with .json"),
+        (["optimize", "--output", "r.txt", "--json", "link.json"],
+         "--output and --json are the same file"),
+        (["optimize", "--output", "r.checkpoint.json"], "not ending with .json"),
+        (["optimize", "--output", "plain/r.txt"], "is not a folder"),
+        (["road", "--plot", "x.png", "--data", "x.png"], "--plot and --data are the same file"),
+        (["road", "--plot", "noext"], "--plot 'noext': the file name must end with one of"),
+        (["road", "--plot", "r.tmp"], "must end with one of"),
+        (["road", "--plot", "plain/r.png"], "is not a folder"),
+    ],
+)
+def test_output_paths_are_checked_before_any_work(tmp_path, arguments, message, monkeypatch,
+                                                  capsys):
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "plain").write_text("a file, not a folder")
+    (tmp_path / "r.txt").write_text("precious")
+    (tmp_path / "link.json").symlink_to(tmp_path / "r.txt")
+    before = sorted(os.listdir(tmp_path))
+
+    def no_work(*arguments, **options):
+        raise AssertionError("work started")
+
+    monkeypatch.setattr(SuspensionProblem, "optimize", no_work)
+    with pytest.raises(SystemExit) as exit_info:
+        cli.main([item.replace("{dir}", str(tmp_path)) for item in arguments])
+    assert exit_info.value.code == 2
+    error = capsys.readouterr().err
+    assert message in error and len(error.strip().splitlines()) == 1
+    assert sorted(os.listdir(tmp_path)) == before
+    assert (tmp_path / "r.txt").read_text() == "precious"
+
+
+@pytest.mark.parametrize(
+    "damage",
+    ["null\n", "[1, 2]\n", '{"format_version": 1}\n', "not json at all\n", "",
+     "rng_state", "checkpoint_null", "checkpoint_gone", "text_gone"],
+)
+def test_resume_from_damaged_files_gives_one_line_and_status_2(tmp_path, damage):
+    output = tmp_path / "r.txt"
+    python_cli("optimize", *TINY, "--output", str(output), check=True)
+    record, checkpoint = tmp_path / "r.json", tmp_path / "r.checkpoint.json"
+    if damage == "rng_state":
+        stored = json.loads(checkpoint.read_text())
+        del stored["checkpoint"]["rng_state"]["state"]["inc"]
+        checkpoint.write_text(json.dumps(stored))
+    elif damage == "checkpoint_null":
+        checkpoint.write_text("null")
+    elif damage == "checkpoint_gone":
+        checkpoint.unlink()
+    elif damage == "text_gone":
+        output.unlink()
+    else:
+        record.write_text(damage)
+    process = python_cli("optimize", *TINY[:2], "--generations", "5", *TINY[4:],
+                         "--output", str(output), "--resume")
+    assert process.returncode == 2
+    assert "Traceback" not in process.stderr and len(process.stderr.strip().splitlines()) == 1
+
+
+@pytest.mark.parametrize(
+    ("arguments", "message"),
+    [
+        (["evaluate", "--velocity", "1e300"], "--velocity must be between 0.01 and 150 m/s"),
+        (["evaluate", "--velocity", "1e-300"], "--velocity must be between 0.01 and 150 m/s"),
+        (["optimize", "--velocity", "-2"], "--velocity must be positive, between"),
+        (["evaluate", "--ms", "1e300"], "--ms must be between 1 and 100000 kg, got 1e+300"),
+        (["optimize", "--ms", "1e300"], "--ms must be between 1 and 100000 kg"),
+        (["evaluate", "--road-seed", "-1"], "--road-seed must be an integer >= 0, got -1"),
+        (["evaluate", "--method", "exact", "--duration", "1e12"],
+         "--duration 1e+12 s at --dt 0.005 s is 2e+14 time steps"),
+        (["optimize", "--pop-size", "40000"], "--pop-size 40000: the non-dominated sort"),
+        (["optimize", "--method", "exact", "--duration", "1e5"], "above the limit of 2 GB"),
+        (["road", "--length", "1e6", "--step", "0.01"], "above the limit of 2,000,000"),
+        (["optimize", "--seed", "-3"], "--seed must be an integer >= 0"),
+        (["optimize", "--travel-limit", "nan"], "--travel-limit must be a finite number"),
+        (["optimize", "--resume", "--force"], "give one of them"),
+    ],
+)
+def test_issue_11_user_errors_name_the_option(arguments, message, capsys, tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    with pytest.raises(SystemExit) as exit_info:
+        cli.main([*arguments, "--no-progress"] if arguments[0] == "optimize" else arguments)
+    assert exit_info.value.code == 2
+    error = capsys.readouterr().err
+    assert message in error, error
+    assert len(error.strip().splitlines()) == 1 and "Traceback" not in error
+    assert os.listdir(tmp_path) == []
+
+
+def test_a_too_stiff_design_for_rk45_stops_with_advice(capsys, monkeypatch):
+    from suspension.integrate import solve_rk45
+
+    monkeypatch.setitem(solve_rk45.__kwdefaults__, "max_attempts", 3000)
+    with pytest.raises(SystemExit) as exit_info:
+        cli.main(["evaluate", "--method", "rk45", "--k3", "1e12", "--duration", "1"])
+    assert exit_info.value.code == 2
+    error = capsys.readouterr().err
+    assert "too stiff for an explicit method; use method 'exact'" in error
+
+
+def test_help_states_the_exit_statuses():
+    for command in ("optimize", "evaluate", "road"):
+        text = " ".join(python_cli(command, "--help").stdout.split())
+        assert "3 a --travel-limit run finished but no design meets the limit" in text

@@ -370,7 +370,7 @@ def _optimize(arguments) -> int:
         resume_from = None
         if arguments.resume:
             resume_from = _resume(run_files, paths, arguments.generations)
-            if resume_from.number >= arguments.generations:
+            if resume_from is not None and resume_from.number >= arguments.generations:
                 print(f"{paths['--json']}: the run is already complete "
                       f"({resume_from.number} generations)")
                 return _feasibility(problem, run_files.last)[1]

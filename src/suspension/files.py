@@ -25,7 +25,6 @@ import os
 import re
 import stat
 import time
-from collections.abc import Iterable
 from pathlib import Path
 
 _TEMPORARY = re.compile(r"^\..+\.(\d+)\.tmp$")
@@ -122,14 +121,22 @@ def _fsync_folder(folder: Path) -> None:
         os.close(descriptor)
 
 
-def write_atomically(path: Path | str, data: str | bytes, *, name: str = "output") -> Path:
+_CLEANED: set[Path] = set()  # folders this process has already cleaned
+
+
+def write_atomically(
+    path: Path | str, data: str | bytes, *, name: str = "output", sync_folder: bool = True
+) -> Path:
     """Write ``data`` to ``path`` so that a reader sees the old file or the new one, never half.
 
     The text (UTF-8) or bytes go to a temporary file in the folder of the file ``path``
     resolves to (a symlink's target is written, the link kept), are flushed to disk, and the
     temporary file is renamed over the target. A new file gets the umask's mode, an existing
     one keeps its mode. Refuses a FIFO, device or folder (see :func:`check_output`) before
-    writing. Stale temporary files of killed runs in that folder are removed first.
+    writing. Stale temporary files of killed runs in that folder are removed first (once per
+    process and folder). With ``sync_folder`` the folder is flushed too, so that the rename
+    itself survives a power cut (a file rewritten often, such as a checkpoint, may skip it: an
+    older version then survives instead).
 
     Returns
     -------
@@ -139,7 +146,9 @@ def write_atomically(path: Path | str, data: str | bytes, *, name: str = "output
     target = check_output(path, name)
     folder = target.parent
     folder.mkdir(parents=True, exist_ok=True)
-    remove_stale_temporaries(folder)
+    if folder not in _CLEANED:
+        remove_stale_temporaries(folder)
+        _CLEANED.add(folder)
     mode = (target.stat().st_mode & 0o7777) if target.exists() else 0o666 & ~_umask()
     temporary = folder / f".{target.name}.{os.getpid()}.tmp"
     payload = data.encode("utf-8") if isinstance(data, str) else data
@@ -154,7 +163,8 @@ def write_atomically(path: Path | str, data: str | bytes, *, name: str = "output
     except BaseException:
         temporary.unlink(missing_ok=True)
         raise
-    _fsync_folder(folder)
+    if sync_folder:
+        _fsync_folder(folder)
     return target
 
 
@@ -233,9 +243,3 @@ class RunLock:
             self.path.unlink(missing_ok=True)
             os.close(self._descriptor)  # releases the flock
             self._descriptor = None
-
-
-def removed_stale(folders: Iterable[Path]) -> None:
-    """Remove stale temporary files in each of ``folders`` (see :func:`remove_stale_temporaries`)."""
-    for folder in folders:
-        remove_stale_temporaries(folder)

@@ -238,6 +238,7 @@ def best_within_limit(F, limit: float, objective: int = 0, limited: Sequence[int
         If no design meets the limit, or the columns are not in ``F``.
     """
     F = check.finite_array("F", F, ndim=2)
+    limit = check.as_real("limit", limit)
     columns = list(limited)
     if not all(0 <= c < F.shape[1] for c in [objective, *columns]):
         raise ValueError(

@@ -418,11 +418,16 @@ class RunFiles:
         self.text_bytes = len(self.text_header.encode("utf-8"))
         self.json_bytes = len(self.json_header.encode("utf-8"))
 
-    def resume(self) -> Checkpoint:
+    def resume(self) -> Checkpoint | None:
         """Continue an interrupted run: check that the three files belong together, cut the
         records to the checkpoint's generation (a killed run may have written more), and
-        return the checkpoint. ``ValueError`` when the files do not allow it."""
+        return the checkpoint; None (after :meth:`start`) when the run was stopped before its
+        first generation was recorded. ``ValueError`` when the files do not allow it."""
         if not self.checkpoint_path.exists():
+            record = read_json(self.json_path)
+            if record["run"] == self.run and not record["generations"]:
+                self.start()  # stopped before generation 1 was recorded: nothing to continue
+                return None
             raise ValueError(f"{self.checkpoint_path} is missing: there is no checkpoint to "
                              "continue from (start again without --resume)")
         stored = read_checkpoint(self.checkpoint_path)
@@ -461,4 +466,4 @@ class RunFiles:
                       "generation": generation.number, "text_bytes": self.text_bytes,
                       "json_bytes": self.json_bytes, "checkpoint": generation.checkpoint.to_dict()}
             files.write_atomically(self.checkpoint_path, json.dumps(stored, allow_nan=False),
-                                   name="checkpoint")
+                                   name="checkpoint", sync_folder=False)
