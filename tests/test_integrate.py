@@ -325,3 +325,18 @@ def test_step_size_too_small_raises():
     # dy/dt = y^2 blows up at t = 1: the step size collapses before t_end.
     with pytest.raises(integrate.IntegrationError, match="round-off level"):
         solve_rk45(lambda t, y: y**2, (0.0, 2.0), [1.0])
+
+
+def test_work_is_bounded_with_advice_for_a_stiff_system():
+    """A stiff spring (the half-car at k3 = 1e12 N/m took 9 minutes): the explicit method's
+    steps shrink to the stiff time scale; the bound stops it with a clear error."""
+    stiffness = 1e8  # y'' = -k y: steps of about 1e-4 s for rtol 1e-6, 10 s needs ~1e5
+    fun = lambda t, y: np.array([y[1], -stiffness * y[0]])  # noqa: E731
+    with pytest.raises(integrate.IntegrationError, match="too stiff for an explicit method; use method "
+                                               "'exact'") as error:
+        solve_rk45(fun, (0.0, 10.0), [1.0, 0.0], max_attempts=500)
+    assert "500 steps (max_attempts)" in str(error.value)
+    fine = solve_rk45(fun, (0.0, 1e-3), [1.0, 0.0], max_attempts=500)  # within the bound
+    assert fine.n_accepted + fine.n_rejected <= 500
+    with pytest.raises(ValueError, match="max_attempts must be an integer >= 1"):
+        solve_rk45(fun, (0.0, 1.0), [1.0, 0.0], max_attempts=0)

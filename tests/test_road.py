@@ -226,6 +226,29 @@ def test_default_profile_by_fft_equals_the_sum_of_cosines(length):
     np.testing.assert_allclose(h, road.height(x), rtol=0, atol=1e-12 * road.rms_height)
 
 
+@pytest.mark.parametrize(("length", "step"), [(60.03, 0.05), (250.005, 0.05), (333.3, 0.07),
+                                           (1000.013, 0.02)])
+def test_profile_of_any_length_by_chirp_z_equals_the_sum_of_cosines(length, step, monkeypatch):
+    """A length that is not a multiple of the step (``--length 10000.005 --step 0.01`` took
+    14 minutes by the sum of cosines): the chirp z-transform gives the same heights, blocks of
+    samples included, and never falls back to the slow sum."""
+    road = RandomRoad(length=length, step=step, min_wavelength=2.5 * step, max_wavelength=30.0,
+                      seed=3)
+    reference = road.harmonics.height(step * np.arange(int(length / step + 1e-9) + 1))
+
+    def slow(*arguments, **options):
+        raise AssertionError("the default profile used the sum of cosines")
+
+    monkeypatch.setattr(road_module, "_sum_of_cosines", slow)
+    x, h = road.profile()
+    np.testing.assert_array_equal(x, step * np.arange(x.size))
+    assert x[-1] <= length < x[-1] + step
+    # Bluestein's FFTs round off more than the direct sum: 1e-8 of the RMS height (1e-10 m)
+    np.testing.assert_allclose(h, reference, rtol=0, atol=1e-8 * road.rms_height)
+    small_blocks = road._profile_by_czt(x.size, block=1000)  # many blocks, same heights
+    np.testing.assert_allclose(small_blocks, reference, rtol=0, atol=1e-8 * road.rms_height)
+
+
 def test_discrete_and_analytic_rms_heights():
     """sum_i Gd(n_i) delta_n = Gd(n0) n0^2 L sum 1/i^2 exactly; it tends to the integral
     Gd(n0) n0^2 (max_wavelength - min_wavelength), with an excess of about max_wavelength/(2 L)."""
