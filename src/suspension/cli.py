@@ -159,7 +159,8 @@ def _parser() -> argparse.ArgumentParser:
     _add_road(road)
     road.add_argument("--allow-large", action="store_true",
                       help=f"write more than {ROAD_SAMPLES_LIMIT:,} road samples")
-    road.add_argument("--plot", type=Path, default=Path("road.png"), help="figure file (PNG/PDF/SVG)")
+    road.add_argument("--plot", type=Path, default=Path("road.png"),
+                      help="figure file (.png, .pdf, .svg, ...)")
     road.add_argument("--data", type=Path, default=Path("road.csv"), help="CSV of x (m), h (m)")
     return parser
 
@@ -458,7 +459,7 @@ def _road_command(arguments) -> int:
     samples = int(arguments.length / arguments.step) + 1
     if samples > ROAD_SAMPLES_LIMIT and not arguments.allow_large:
         raise UserError(f"--length {arguments.length:g} m at --step {arguments.step:g} m is "
-                        f"{samples:,} samples (a CSV of about {samples * 45 / 1e6:.0f} MB), above "
+                        f"{samples:,} samples (a CSV of about {samples * 31 / 1e6:.0f} MB), above "
                         f"the limit of {ROAD_SAMPLES_LIMIT:,}; make it smaller, or write it "
                         "anyway with --allow-large")
     files.check_distinct({"--plot": arguments.plot, "--data": arguments.data})
