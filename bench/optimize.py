@@ -35,6 +35,12 @@ writes the files) is timed. The cost must not grow with the number of generation
 ``--source DIR`` adds the same measurement for another checkout's ``src`` folder (e.g. the code
 before a change), side by side in the same run.
 
+Measured (issue 11; 2 shared cores under a load average of about 8, so the figures are noisy;
+``--source`` the code before, ``this`` after), files' cost per generation, median of the last 50
+generations: 100 generations 29.2 -> 31.8 ms, 400 generations 110.8 -> 27.9 ms, 800 generations
+293.3 -> 21.5 ms; whole 800-generation run 173 -> 61 s (125 -> 20 s of it writing files). The
+cost after is flat (three fsyncs per generation), the cost before grew with the run.
+
 Usage::
 
     python bench/optimize.py [--repeats 3] [--budget 120]
