@@ -432,6 +432,24 @@ def test_issue_11_user_errors_name_the_option(arguments, message, capsys, tmp_pa
     assert os.listdir(tmp_path) == []
 
 
+@pytest.mark.parametrize("command", ["evaluate", "optimize"])
+def test_a_design_far_too_stiff_for_rk45_is_refused_at_once(command, capsys, tmp_path,
+                                                           monkeypatch):
+    """``evaluate --method rk45 --k3 1e12`` ran for 9 minutes: the stability limit of the
+    explicit method alone needs more steps than its bound, so it is refused before it starts."""
+    monkeypatch.chdir(tmp_path)
+    arguments = (["evaluate", "--k3", "1e12"] if command == "evaluate"
+                 else ["optimize", "--k1", "1e9", "--m1", "0.1", "--no-progress"])
+    start = time.monotonic()
+    with pytest.raises(SystemExit) as exit_info:
+        cli.main([*arguments, "--method", "rk45", "--duration", "10"])
+    assert time.monotonic() - start < 30
+    assert exit_info.value.code == 2
+    error = capsys.readouterr().err
+    assert "too stiff for an explicit method; use --method exact" in error
+    assert "needs at least" in error and len(error.strip().splitlines()) == 1
+
+
 def test_a_too_stiff_design_for_rk45_stops_with_advice(capsys, monkeypatch):
     from suspension.integrate import solve_rk45
 

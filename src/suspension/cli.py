@@ -246,6 +246,31 @@ def _check_work(arguments, designs: int) -> None:
                             "with --allow-large")
 
 
+#: |h lambda| at the edge of the Dormand-Prince 5(4) stability region on the negative real axis.
+EXPLICIT_STABILITY = 3.3
+
+
+def _check_explicit_steps(arguments, car: HalfCar) -> None:
+    """Refuse at once an explicit (``rk45``/``scipy``) run that the bound on steps would stop.
+
+    Stability alone needs steps ``h <= 3.3 / |lambda_max|`` (the fastest mode of ``car``), so
+    at least ``duration |lambda_max| / 3.3`` steps; above the integrator's bound the run could
+    only end in that error, after minutes.
+    """
+    from suspension.integrate import MAX_ATTEMPTS
+
+    if arguments.method not in ("rk45", "scipy"):
+        return
+    fastest = float(np.abs(np.linalg.eigvals(car.state_space().A)).max())
+    steps = arguments.duration * fastest / EXPLICIT_STABILITY
+    if steps > MAX_ATTEMPTS:
+        raise UserError(f"--method {arguments.method}: the fastest mode of this design "
+                        f"(|lambda| = {fastest:.3g} 1/s) needs at least {steps:.3g} explicit "
+                        f"steps over --duration {arguments.duration:g} s, above the bound of "
+                        f"{MAX_ATTEMPTS}: the design is too stiff for an explicit method; use "
+                        "--method exact")
+
+
 def _paths(arguments) -> dict[str, Path]:
     """The optimize command's output files by option name, checked before any work."""
     from suspension.results import checkpoint_path
@@ -355,6 +380,8 @@ def _optimize(arguments) -> int:
     paths = _paths(arguments)
     _check_work(arguments, arguments.pop_size)
     problem = _problem(arguments)
+    _check_explicit_steps(arguments, problem.car.replace(  # the stiffest corner of the bounds
+        **dict(zip(problem.variables, problem.bounds[:, 1], strict=True))))
     settings = _settings(arguments)
     constraint = None
     if arguments.travel_limit is not None:
@@ -413,6 +440,8 @@ def _evaluate(arguments) -> int:
     _check_work(arguments, 1)
     car = _car(arguments)
     design = np.array([[arguments.k3, arguments.k4, arguments.c1, arguments.c2]])
+    _check_explicit_steps(arguments, car.replace(k3=arguments.k3, k4=arguments.k4,
+                                                 c1=arguments.c1, c2=arguments.c2))
     names = ("body_acceleration", "body_acceleration_wk", "travel_front", "travel_rear",
              "tire_force_front", "tire_force_rear")
     values = objective_matrix(design, car, _road(arguments), arguments.velocity, names,
