@@ -190,7 +190,7 @@ def test_an_infeasible_result_is_marked_everywhere_with_its_own_exit_status(tmp_
 def test_a_feasible_constrained_result_says_so_and_exits_0(tmp_path, capsys):
     output = tmp_path / "r.txt"
     assert cli.main(["optimize", *TINY, "--travel-limit", "0.5", "--output", str(output)]) == 0
-    assert "meet --travel-limit 0.5 m" in capsys.readouterr().out
+    assert "all within --travel-limit 0.5 m" in capsys.readouterr().out
     assert not [line for line in output.read_text().splitlines()
                 if line.startswith(results.INFEASIBLE)]
     assert all(np.all(g.violation == 0) for g in results.read_json(tmp_path / "r.json")

@@ -347,21 +347,21 @@ def _resume(run_files, paths: dict[str, Path], generations: int):
     return checkpoint
 
 
-def _feasibility(problem, last) -> tuple[str, int]:
-    """The closing words on the constraint and the exit status for a constrained run."""
+def _feasibility(problem, last) -> tuple[str, str | None, int]:
+    """For a constrained run: words for the summary line, a closing line when no design meets
+    the limit (else None), and the exit status."""
     limit = problem.travel_limit
     if limit is None:
-        return "", 0
+        return "", None, 0
     feasible = last.violation <= 0.0
     if feasible.any():
-        return (f"; all {int(feasible.sum())} meet --travel-limit {limit:g} m (RMS travel front "
-                "and rear)"), 0
+        return (f", all within --travel-limit {limit:g} m (RMS travel front and rear)", None, 0)
     best = int(np.argmin(last.violation))
-    travel = problem.constraints(np.asarray(last.X[best : best + 1]))[0] + limit
-    return (f"\nno design meets --travel-limit {limit:g} m: the least-violating one (design "
-            f"{best + 1} of the final front) misses it by {last.violation[best]:.3g} m in total "
-            f"(RMS travel front {travel[0]:.4g} m, rear {travel[1]:.4g} m); the files mark it "
-            "'infeasible'"), INFEASIBLE_STATUS
+    travel = 1e3 * (problem.constraints(np.asarray(last.X[best : best + 1]))[0] + limit)
+    return ("", f"no design meets --travel-limit {limit:g} m: the least-violating one (design "
+            f"{best + 1} of the final front, marked 'infeasible' in the files) misses it by "
+            f"{1e3 * last.violation[best]:.3g} mm in total (RMS travel front {travel[0]:.3f} mm, "
+            f"rear {travel[1]:.3f} mm)", INFEASIBLE_STATUS)
 
 
 def _optimize(arguments) -> int:
@@ -401,7 +401,10 @@ def _optimize(arguments) -> int:
             if resume_from is not None and resume_from.number >= arguments.generations:
                 print(f"{paths['--json']}: the run is already complete "
                       f"({resume_from.number} generations)")
-                return _feasibility(problem, run_files.last)[1]
+                _, closing, status = _feasibility(problem, run_files.last)
+                if closing is not None:
+                    print(closing)
+                return status
         else:
             if not arguments.force:
                 _refuse_overwrite(paths, run_files, arguments.generations)
@@ -426,9 +429,12 @@ def _optimize(arguments) -> int:
         finally:
             if progress is not None:
                 progress.close()
-    words, status = _feasibility(problem, run_files.last)
+    words, closing, status = _feasibility(problem, run_files.last)
+    size = len(run_files.last.F)
     print(f"wrote {arguments.output} and {paths['--json']} ({run_files.generations} generations, "
-          f"{len(run_files.last.F)} designs in the final front{words})")
+          f"{size} design{'s' if size != 1 else ''} in the final front{words})")
+    if closing is not None:
+        print(closing)
     return status
 
 
