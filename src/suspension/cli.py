@@ -289,9 +289,20 @@ def _paths(arguments) -> dict[str, Path]:
     return paths
 
 
+class _Lock(files.RunLock):
+    """A run lock whose failure to create its file is a one-line user error."""
+
+    def __enter__(self):
+        try:
+            return super().__enter__()
+        except OSError as error:
+            raise UserError(f"cannot create the lock file {str(self.path)!r} beside the outputs: "
+                            f"{error.strerror}") from None
+
+
 def _lock(path: Path, owner: str) -> files.RunLock:
     target = files.resolve(path)
-    return files.RunLock(target.with_name(f".{target.name}.lock"), owner)
+    return _Lock(target.with_name(f".{target.name}.lock"), owner)
 
 
 def _refuse_overwrite(paths: dict[str, Path], run_files, generations: int) -> None:
@@ -491,10 +502,11 @@ def _road_command(arguments) -> int:
 
     _check_common(arguments)
     road = _road(arguments)
-    samples = int(arguments.length / arguments.step) + 1
+    samples = arguments.length / arguments.step + 1
     if samples > ROAD_SAMPLES_LIMIT and not arguments.allow_large:
+        count = f"{samples:,.0f}" if samples < 1e12 else f"{samples:.3g}"
         raise UserError(f"--length {arguments.length:g} m at --step {arguments.step:g} m is "
-                        f"{samples:,} samples (a CSV of about {samples * 31 / 1e6:.0f} MB), above "
+                        f"{count} samples (a CSV of about {samples * 31 / 1e6:.3g} MB), above "
                         f"the limit of {ROAD_SAMPLES_LIMIT:,}; make it smaller, or write it "
                         "anyway with --allow-large")
     files.check_distinct({"--plot": arguments.plot, "--data": arguments.data})

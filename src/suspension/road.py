@@ -460,7 +460,7 @@ class RandomRoad:
             )
         if count > _MAX_HARMONICS:
             raise ValueError(
-                f"length / min_wavelength gives {count} harmonics, more than the {_MAX_HARMONICS} "
+                f"length / min_wavelength gives {float(count):.3g} harmonics, more than the {_MAX_HARMONICS} "
                 "allowed; shorten the road or raise min_wavelength"
             )
         delta_n = 1.0 / length
