@@ -457,8 +457,9 @@ def _evaluate(arguments) -> int:
     _check_work(arguments, 1)
     car = _car(arguments)
     design = np.array([[arguments.k3, arguments.k4, arguments.c1, arguments.c2]])
-    _check_explicit_steps(arguments, car.replace(k3=arguments.k3, k4=arguments.k4,
-                                                 c1=arguments.c1, c2=arguments.c2))
+    if arguments.method in ("rk45", "scipy"):
+        _check_explicit_steps(arguments, car.replace(k3=arguments.k3, k4=arguments.k4,
+                                                     c1=arguments.c1, c2=arguments.c2))
     names = ("body_acceleration", "body_acceleration_wk", "travel_front", "travel_rear",
              "tire_force_front", "tire_force_rear")
     values = objective_matrix(design, car, _road(arguments), arguments.velocity, names,
