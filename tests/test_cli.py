@@ -380,9 +380,19 @@ def test_output_paths_are_checked_before_any_work(tmp_path, arguments, message, 
     ["null\n", "[1, 2]\n", '{"format_version": 1}\n', "not json at all\n", "",
      "rng_state", "checkpoint_null", "checkpoint_gone", "text_gone"],
 )
-def test_resume_from_damaged_files_gives_one_line_and_status_2(tmp_path, damage):
+def test_resume_from_damaged_files_gives_one_line_and_status_2(tmp_path, damage, monkeypatch):
     output = tmp_path / "r.txt"
-    python_cli("optimize", *TINY, "--output", str(output), check=True)
+    real_add = results.RunFiles.add
+
+    def interrupt(self, generation):
+        real_add(self, generation)
+        if generation.number == 2:
+            raise KeyboardInterrupt
+
+    monkeypatch.setattr(results.RunFiles, "add", interrupt)
+    with pytest.raises(SystemExit):  # an interrupted run, which --resume could continue
+        cli.main(["optimize", *TINY, "--output", str(output)])
+    monkeypatch.undo()
     record, checkpoint = tmp_path / "r.json", tmp_path / "r.checkpoint.json"
     if damage == "rng_state":
         stored = json.loads(checkpoint.read_text())
@@ -396,10 +406,11 @@ def test_resume_from_damaged_files_gives_one_line_and_status_2(tmp_path, damage)
         output.unlink()
     else:
         record.write_text(damage)
-    process = python_cli("optimize", *TINY[:2], "--generations", "5", *TINY[4:],
-                         "--output", str(output), "--resume")
+    process = python_cli("optimize", *TINY, "--output", str(output), "--resume")
     assert process.returncode == 2
-    assert "Traceback" not in process.stderr and len(process.stderr.strip().splitlines()) == 1
+    error = process.stderr
+    assert "Traceback" not in error and len(error.strip().splitlines()) == 1
+    assert "settings differ" not in error  # the damage is what is reported
 
 
 @pytest.mark.parametrize(
