@@ -50,3 +50,18 @@ def chromium_path() -> str | None:
         if found:
             return found
     return None
+
+
+@pytest.fixture
+def device_node(tmp_path):
+    """A character device of our own (the null device's numbers, made with mknod), so that a
+    writer that wrongly replaces a device destroys only this copy, never /dev/null."""
+    import os
+    import stat
+
+    path = tmp_path / "device"
+    try:
+        os.mknod(path, stat.S_IFCHR | 0o666, os.makedev(1, 3))
+    except (PermissionError, OSError) as error:
+        pytest.skip(f"cannot make a device node here: {error}")
+    return path

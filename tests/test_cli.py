@@ -210,12 +210,13 @@ def test_a_symlinked_output_writes_its_target(tmp_path):
 
 
 @pytest.mark.parametrize("kind", ["fifo", "device", "folder"])
-def test_non_regular_outputs_are_refused_before_any_work(tmp_path, kind, monkeypatch, capsys):
+def test_non_regular_outputs_are_refused_before_any_work(tmp_path, kind, monkeypatch, capsys,
+                                                         request):
     if kind == "fifo":
         target = tmp_path / "pipe.txt"
         os.mkfifo(target)
     elif kind == "device":
-        target = "/dev/null"
+        target = request.getfixturevalue("device_node")
     else:
         target = tmp_path / "folder.txt"
         target.mkdir()
@@ -231,13 +232,16 @@ def test_non_regular_outputs_are_refused_before_any_work(tmp_path, kind, monkeyp
     assert "--output" in error and len(error.strip().splitlines()) == 1
     if kind == "fifo":
         assert stat.S_ISFIFO(os.stat(target).st_mode)
+    if kind == "device":
+        assert stat.S_ISCHR(os.stat(target).st_mode)
     assert not (tmp_path / "r.json").exists()
 
 
-def test_device_refused_by_the_road_command_too(tmp_path):
-    process = python_cli("road", "--plot", str(tmp_path / "r.png"), "--data", "/dev/null")
+def test_device_refused_by_the_road_command_too(tmp_path, device_node):
+    process = python_cli("road", "--plot", str(tmp_path / "r.png"), "--data", str(device_node))
     assert process.returncode == 2 and "not a regular file" in process.stderr
-    assert stat.S_ISCHR(os.stat("/dev/null").st_mode)
+    assert stat.S_ISCHR(os.stat(device_node).st_mode)
+    assert not (tmp_path / "r.png").exists()
 
 
 def test_result_files_follow_the_umask(tmp_path):

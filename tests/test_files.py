@@ -44,12 +44,12 @@ def test_a_fifo_is_refused_before_anything_is_written(tmp_path):
     assert os.listdir(tmp_path) == ["pipe"]
 
 
-@pytest.mark.skipif(not os.path.exists("/dev/null"), reason="needs /dev/null")
-def test_a_device_and_a_folder_are_refused():
+def test_a_device_and_a_folder_are_refused(tmp_path, device_node):
     with pytest.raises(ValueError, match="not a regular file"):
-        files.check_output("/dev/null")
+        files.write_atomically(device_node, "x")
+    assert stat.S_ISCHR(os.stat(device_node).st_mode)
     with pytest.raises(ValueError, match="is a folder"):
-        files.check_output("/tmp")
+        files.write_atomically(tmp_path, "x")
 
 
 @pytest.mark.parametrize("umask", [0o022, 0o077, 0o002])
