@@ -3,6 +3,7 @@
 #   make test       run every test (unit, notebooks, exercises, strict build, headless browser)
 #   make lab        JupyterLab on the course, same environment
 #   make exercises  regenerate exercises/ from solutions/
+#   make test-grading  the checker's tests and the nbgrader round trip (generate, submit, autograde)
 #   make bench      run the benchmarks in bench/ (installs pymoo into .venv)
 
 PYTHON ?= python3
@@ -11,7 +12,7 @@ BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 ASSETS := book/vendor/.installed
 
-.PHONY: book book-nosolutions test lab exercises bench venv assets clean
+.PHONY: book book-nosolutions test test-grading lab exercises bench venv assets clean
 
 venv: $(STAMP)
 
@@ -30,21 +31,32 @@ $(ASSETS): package.json package-lock.json tools/vendor_assets.py $(STAMP)
 	$(BIN)/python tools/vendor_assets.py node_modules book/vendor
 	touch $@
 
-book: $(STAMP) $(ASSETS)
+# The panels' ES module is saved into each executed notebook's widget state: when it changes,
+# the execution cache (keyed on the notebooks' code only) must go.
+PANEL_STAMP := _build/.panels-stamp
+$(PANEL_STAMP): src/suspension/widgets/panel.js src/suspension/widgets/panel.css src/suspension/widgets/__init__.py src/suspension/widgets/panels.py
+	rm -rf _build/.jupyter_cache
+	mkdir -p _build && touch $@
+
+book: $(STAMP) $(ASSETS) $(PANEL_STAMP)
 	PATH="$(CURDIR)/$(BIN):$$PATH" $(BIN)/jupyter-book build . -W -n --keep-going
 	@echo "Book written to: $(CURDIR)/_build/html/index.html"
 
 # The book without the solutions part (for a lecturer publishing during term).
-book-nosolutions: $(STAMP) $(ASSETS)
+book-nosolutions: $(STAMP) $(ASSETS) $(PANEL_STAMP)
 	rm -rf _build/html
 	$(BIN)/python tools/toc_without_solutions.py _toc.yml _build/toc-nosolutions.yml _config.yml _build/config-nosolutions.yml
 	PATH="$(CURDIR)/$(BIN):$$PATH" $(BIN)/jupyter-book build . --toc _build/toc-nosolutions.yml --config _build/config-nosolutions.yml -W -n --keep-going
 	@echo "Book (no solutions) written to: $(CURDIR)/_build/html/index.html"
 
-test: $(STAMP) $(ASSETS)
+test: $(STAMP) $(ASSETS) $(PANEL_STAMP)
 	PATH="$(CURDIR)/$(BIN):$$PATH" $(BIN)/python -m pytest tests --nbval-lax book solutions
 
-lab: $(STAMP)
+# The checker and classroom grading alone: nbgrader generate -> submissions -> autograde -> scores.
+test-grading: $(STAMP)
+	PATH="$(CURDIR)/$(BIN):$$PATH" $(BIN)/python -m pytest tests/test_nbgrader.py tests/test_grading*.py tests/test_exercise*.py -q
+
+lab: $(STAMP) $(ASSETS)
 	PATH="$(CURDIR)/$(BIN):$$PATH" $(BIN)/jupyter lab --notebook-dir=.
 
 exercises: $(STAMP)
@@ -56,6 +68,8 @@ bench: $(STAMP)
 	-$(BIN)/python bench/evaluate.py
 	-$(BIN)/python bench/nsga2_vs_pymoo.py
 	-$(BIN)/python bench/optimize.py
+	-$(BIN)/python bench/nsga2_scale.py
+	-$(BIN)/python bench/rk45_paper_scale.py
 
 clean:
 	rm -rf _build

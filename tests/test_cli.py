@@ -466,9 +466,10 @@ def test_a_design_far_too_stiff_for_rk45_is_refused_at_once(command, capsys, tmp
 
 
 def test_a_too_stiff_design_for_rk45_stops_with_advice(capsys, monkeypatch):
-    from suspension.integrate import solve_rk45
+    from suspension.integrate import solve_rk45, solve_rk45_batch
 
-    monkeypatch.setitem(solve_rk45.__kwdefaults__, "max_attempts", 3000)
+    for solver in (solve_rk45, solve_rk45_batch):
+        monkeypatch.setitem(solver.__kwdefaults__, "max_attempts", 3000)
     with pytest.raises(SystemExit) as exit_info:
         cli.main(["evaluate", "--method", "rk45", "--k3", "1e12", "--duration", "1"])
     assert exit_info.value.code == 2
