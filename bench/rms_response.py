@@ -1,9 +1,12 @@
-"""Benchmark: RMS responses of 100 half-car designs on a 1000-harmonic road.
+"""Benchmark: RMS responses of many half-car designs on a 1000-harmonic road.
 
 Times ``rms_response(car, road, designs=...)`` (every design solved together, vectorized) against
 a Python loop of single-design calls, and against the same batch solved by ``numpy.linalg.solve``
-(one LAPACK call per 4x4 system), side by side in one run, and prints the ratios. Run with
-``python bench/rms_response.py`` (``--designs`` and ``--repeats`` to change the size).
+(one LAPACK call per 4x4 system), side by side in one run, and prints the ratios: first for 100
+suspension designs ``(k3, k4, c1, c2)``, then for 1000 tyre designs ``(k1, k2)`` (the same batched
+path, ``parameters=("k1", "k2")``), which must match the loop to 1e-12 and be at least 20 times
+faster. Run with ``python bench/rms_response.py`` (``--designs``, ``--tyre-designs`` and
+``--repeats`` to change the size).
 """
 
 from __future__ import annotations
@@ -15,7 +18,9 @@ import time
 import numpy as np
 
 from suspension.frequency import rms_response
-from suspension.half_car import DESIGN_PARAMETERS, HALF_CAR_OUTPUTS, HalfCar
+from suspension.objectives import objective_matrix
+from suspension.problem import SuspensionProblem
+from suspension.half_car import HALF_CAR_OUTPUTS, HalfCar
 from suspension.road import RandomRoad
 
 
@@ -32,7 +37,8 @@ def median_time(function, repeats: int) -> float:
 
 def rms_with_lapack(car, road, designs) -> dict[str, np.ndarray]:
     """The same RMS values with a plain ``numpy.linalg.solve`` on (N, H, 4, 4) matrices."""
-    M, C, K, F = car.design_matrices(designs)
+    vehicle = car.vehicle(designs)
+    M, C, K, F = vehicle.M[0], vehicle.C, vehicle.K, vehicle.F[0]
     S0, _, S2, D = car.output_matrices()
     n, a = road.complex_amplitudes()
     omega = 2.0 * np.pi * n * road.velocity
@@ -51,6 +57,7 @@ def rms_with_lapack(car, road, designs) -> dict[str, np.ndarray]:
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--designs", type=int, default=100)
+    parser.add_argument("--tyre-designs", type=int, default=1000)
     parser.add_argument("--repeats", type=int, default=15)
     args = parser.parse_args()
 
@@ -74,7 +81,7 @@ def main() -> None:
             rng.uniform(500, 4_000, args.designs),  # c2, N s/m
         ]
     )
-    variants = [car.replace(**dict(zip(DESIGN_PARAMETERS, row))) for row in designs]
+    variants = [car.with_design(row) for row in designs]
 
     def batched():
         return rms_response(car, road, designs=designs)
@@ -108,6 +115,42 @@ def main() -> None:
         f"   ratio {t_lapack / t_batch:5.1f}x"
         f"   (largest relative difference {worst_lapack:.1e})"
     )
+    tyres(car, road, rng, args.tyre_designs, args.repeats)
+
+
+def tyres(car, road, rng, count: int, repeats: int) -> None:
+    """Tyre stiffnesses batched like any other parameter, against the loop over single cars.
+
+    The loop is what the optimization problem did before tyres could be batched: one
+    ``objective_matrix`` call per design on a car with that design's ``k1, k2``. Both are timed
+    on the bench road (1000 harmonics) and on the optimization problem's own default road (an
+    ISO 8608 class C road at 20 m/s, 496 harmonics), for the paper's three objectives.
+    """
+    designs = np.column_stack(
+        [rng.uniform(96_000, 384_000, count), rng.uniform(96_000, 384_000, count)]  # k1, k2, N/m
+    )
+    variants = [car.replace(k1=k1, k2=k2) for k1, k2 in designs]
+    for label, chosen in (("bench road", road), ("problem road", SuspensionProblem().road)):
+
+        def batched():
+            return objective_matrix(designs, car, chosen, parameters=("k1", "k2"))
+
+        def loop():
+            return np.vstack([objective_matrix(v.design[None], v, chosen) for v in variants])
+
+        worst = float(np.max(np.abs(batched() / loop() - 1.0)))
+        t_batch = median_time(batched, max(3, repeats // 3))
+        t_loop = median_time(loop, 3)
+        ratio = t_loop / t_batch
+        print(f"objective_matrix: {count} tyre designs (k1, k2) x {len(chosen)} harmonics "
+              f"({label}), 3 objectives")
+        print(f"  batched (parameters=k1,k2):  {t_batch * 1e3:8.2f} ms")
+        print(
+            f"  loop of single designs:      {t_loop * 1e3:8.2f} ms   ratio {ratio:5.1f}x"
+            f"   (largest relative difference {worst:.1e})"
+        )
+        ok = ratio >= 20.0 and worst <= 1e-12
+        print(f"  target >= 20x and <= 1e-12: {'PASS' if ok else 'FAIL'}")
 
 
 if __name__ == "__main__":

@@ -169,6 +169,11 @@ def python_cli(*arguments, **options):
                           text=True, **options)
 
 
+def python_cli_script(script, *arguments, **options):
+    return subprocess.run([sys.executable, "-c", script, *arguments], capture_output=True,
+                          text=True, **options)
+
+
 def test_an_infeasible_result_is_marked_everywhere_with_its_own_exit_status(tmp_path):
     output = tmp_path / "r.txt"
     process = python_cli("optimize", *TINY, "--travel-limit", "0.0005", "--output", str(output))
@@ -417,6 +422,38 @@ def test_resume_from_damaged_files_gives_one_line_and_status_2(tmp_path, damage,
     assert "settings differ" not in error  # the damage is what is reported
 
 
+def test_the_memory_estimate_is_linear_in_the_population():
+    """The sort is non_dominated_rank (O(N) memory), no longer an N x N matrix: the paper's
+    problem at 40 000 designs is allowed, doubling the population doubles the estimate."""
+    estimate = cli.optimize_bytes(40_000, 1, n_var=4, n_obj=3)
+    assert estimate < cli.MEMORY_LIMIT
+    assert cli.optimize_bytes(80_000, 1, 4, 3) == 2 * estimate
+    assert cli.optimize_bytes(40_000, 1000, 4, 3) > cli.MEMORY_LIMIT  # the history it keeps
+    # 4 objectives: the blocked sort compares RANK_BLOCK points with all 2 N at once
+    assert cli.optimize_bytes(20_000, 1, 4, 4) - cli.optimize_bytes(20_000, 1, 4, 3) > 40e6
+
+
+def _peak_bytes(tmp_path, name, *arguments):
+    """Peak resident memory (VmHWM) of one ``suspension optimize`` run in its own process."""
+    script = ("import sys; from suspension import cli; cli.main(sys.argv[1:]); "
+              "print([l.split()[1] for l in open('/proc/self/status') if l.startswith('VmHWM')]"
+              "[0])")
+    process = python_cli_script(script, "optimize", "--no-progress", "--generations", "1",
+                                "--output", str(tmp_path / f"{name}.txt"), *arguments)
+    assert process.returncode == 0, process.stderr
+    return 1024.0 * float(process.stdout.split()[-1])
+
+
+@pytest.mark.skipif(not os.path.exists("/proc/self/status"), reason="reads VmHWM from /proc")
+def test_the_memory_estimate_follows_a_measured_run(tmp_path):
+    """A real run's peak memory above a tiny run's is below the estimate, and not far below
+    (the quadratic sort's estimate was 8 (2 N)^2 = 12.8 GB here, its matrix 1.6 GB)."""
+    base = _peak_bytes(tmp_path, "tiny", "--pop-size", "8")
+    used = _peak_bytes(tmp_path, "large", "--pop-size", "20000") - base
+    estimate = cli.optimize_bytes(20_000, 1, 4, 3)
+    assert estimate / 3 < used < estimate, (used, estimate)
+
+
 @pytest.mark.parametrize(
     ("arguments", "message"),
     [
@@ -428,7 +465,10 @@ def test_resume_from_damaged_files_gives_one_line_and_status_2(tmp_path, damage,
         (["evaluate", "--road-seed", "-1"], "--road-seed must be an integer >= 0, got -1"),
         (["evaluate", "--method", "exact", "--duration", "1e12"],
          "--duration 1e+12 s at --dt 0.005 s is 2e+14 time steps"),
-        (["optimize", "--pop-size", "40000"], "--pop-size 40000: the non-dominated sort"),
+        (["optimize", "--pop-size", "100000000", "--generations", "1"],
+         "--pop-size 100000000 for --generations 1 (memory linear in the population: 3000 bytes "
+         "a design for the generation being made, 176 for each generation kept): about 318 GB "
+         "of memory, above the limit of 2 GB"),
         (["optimize", "--method", "exact", "--duration", "1e5"], "above the limit of 2 GB"),
         (["road", "--length", "1e6", "--step", "0.01"], "above the limit of 2,000,000"),
         (["optimize", "--seed", "-3"], "--seed must be an integer >= 0"),
@@ -481,3 +521,45 @@ def test_help_states_the_exit_statuses():
     for command in ("optimize", "evaluate", "road"):
         text = " ".join(python_cli(command, "--help").stdout.split())
         assert "3 a --travel-limit run finished but no design meets the limit" in text
+
+
+# --------------------------------------------------------------------------- --car
+
+
+def test_optimize_the_seated_car_with_its_seat(tmp_path):
+    from suspension import SeatedHalfCar
+
+    output = tmp_path / "seat.txt"
+    objectives = "seat_acceleration_wk,travel_front,travel_rear"
+    assert cli.main(["optimize", *SMALL, "--car", "seated", "--objectives", objectives,
+                     "--output", str(output)]) == 0
+    fronts, names, variables = results.read_text(output)
+    assert names == objectives.split(",")
+    assert variables == ["k3", "k4", "c1", "c2", "k_seat", "c_seat"]
+    record = results.read_json(tmp_path / "seat.json")
+    assert record["settings"]["car"] == "seated"
+    final = SuspensionProblem(car=SeatedHalfCar(), objectives=tuple(names)).optimize(12, 6, seed=5)
+    np.testing.assert_array_equal(fronts[-1].F, final.F)
+
+
+def test_evaluate_judges_comfort_at_the_seat(capsys):
+    assert cli.main(["evaluate", "--car", "seated"]) == 0
+    out = capsys.readouterr().out
+    assert "seat_acceleration_wk" in out
+    from suspension import RandomRoad, SeatedHalfCar, rms_response
+    from suspension.comfort import WK
+
+    seat = rms_response(SeatedHalfCar(), RandomRoad(), 20.0,
+                        weighting={"w": ("seat_acceleration", WK)})["w"]
+    assert f"a_w = {seat:.3f} m/s^2" in out
+
+
+def test_an_unknown_car_or_a_seat_objective_on_the_half_car_exits_2(tmp_path, capsys):
+    with pytest.raises(SystemExit) as stop:
+        cli.main(["evaluate", "--car", "bus"])
+    assert stop.value.code == 2
+    with pytest.raises(SystemExit) as stop:
+        cli.main(["optimize", *SMALL, "--objectives", "seat_acceleration_wk",
+                  "--output", str(tmp_path / "x.txt")])
+    assert stop.value.code == 2
+    assert "objectives must be chosen from" in capsys.readouterr().err

@@ -208,7 +208,7 @@ def test_comfort_bands_follow_the_package(module_page):
 
 def test_quarter_car_bump_is_the_steady_state_of_the_periodic_bump(module_page):
     car = suspension.QuarterCar()
-    bump = suspension.BumpRoad(height=0.05, length=1.0)
+    bump = suspension.BumpRoad(peak=0.05, length=1.0)
     controls = [control("ms", "ms", 200.0, 500.0, 2.5, car.ms),
                 control("ks", "ks", 10_000.0, 60_000.0, 1_000.0, car.ks),
                 control("cs", "cs", 200.0, 6_000.0, 100.0, car.cs)]
@@ -295,7 +295,7 @@ def check_quarter_car(root, design):
     # the bump response: the periodic bump's steady state, synthesized from the package's
     # frequency response at the exported harmonics
     road = root.evaluate("(root) => root.suspension.spec.roads.bump")
-    bump = suspension.BumpRoad(height=0.05, length=1.0)
+    bump = suspension.BumpRoad(peak=0.05, length=1.0)
     x = np.arange(40_000) * 0.005
     h = sum(a * np.cos(2 * np.pi * n * x) - b * np.sin(2 * np.pi * n * x)
             for n, a, b in zip(road["wavenumbers"], road["re"], road["im"]))
@@ -305,7 +305,7 @@ def check_quarter_car(root, design):
     f = np.array(road["wavenumbers"]) * spec[2]["velocity"]
     phasors = np.array(road["re"]) + 1j * np.array(road["im"])
     for got, output in zip(results[2]["histories"], spec[2]["outputs"]):
-        H = car.frequency_response(f, output["name"])
+        H = car.frequency_response(f, output=output["name"])
         expected = (H * phasors * np.exp(2j * np.pi * f * t[:, None])).real.sum(axis=1)
         assert np.allclose(got, expected, rtol=0, atol=RTOL * np.abs(expected).max())
 
@@ -553,7 +553,7 @@ def test_bad_controls_name_the_problem():
 def test_periodic_bump_series_reproduces_the_bump():
     from suspension.widgets import periodic_road_data
 
-    bump = suspension.BumpRoad(height=0.05, length=1.0)
+    bump = suspension.BumpRoad(peak=0.05, length=1.0)
     data = periodic_road_data(bump, 200.0, 40_000, max_wavenumber=10.0)
     x = np.linspace(0.0, 3.0, 301)
     n, a = np.array(data["wavenumbers"]), np.array(data["re"]) + 1j * np.array(data["im"])

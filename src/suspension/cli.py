@@ -25,8 +25,9 @@ from suspension import _validation as check
 from suspension import files
 from suspension.half_car import HalfCar
 from suspension.integrate import IntegrationError
-from suspension.objectives import OBJECTIVES, PAPER_OBJECTIVES, UNITS
+from suspension.objectives import OBJECTIVES, PAPER_OBJECTIVES
 from suspension.road import RandomRoad
+from suspension.seated_car import SeatedHalfCar
 
 CAR_PARAMETERS = {
     "ms": "body mass, kg",
@@ -48,13 +49,20 @@ CAR_RANGES = {
 #: Work above these is refused before it starts (``--allow-large`` runs it anyway).
 MEMORY_LIMIT = 2e9  # bytes
 ROAD_SAMPLES_LIMIT = 2_000_000
-SORT_BYTES_PER_PAIR = 8  # the constrained domination sort: bool (2 N) x (2 N) matrices, 8 alive
+#: Memory of one NSGA-II generation per design of the population (the 2 N parents and
+#: offspring: their evaluation, ``non_dominated_rank`` and survival, all O(N)), bytes. Measured
+#: (peak resident memory above the interpreter's, ``--method frequency``): 2.6 kB at N = 10 000,
+#: 20 000 and 40 000; rounded up.
+OPTIMIZE_BYTES_PER_DESIGN = 3000
 TIME_DOMAIN_BYTES_PER_STEP = 256  # per design and output time: 8 states, 8 bytes, 4 copies
 #: Exit status of a constrained run that finished with no design meeting the limit.
 INFEASIBLE_STATUS = 3
 EPILOG = ("exit status: 0 done; 2 a user error (bad option, damaged or foreign file, work above "
           "the size limits); 3 a --travel-limit run finished but no design meets the limit; "
           "130 interrupted (continue with --resume)")
+CARS = {"half": HalfCar, "seated": SeatedHalfCar}
+"""The vehicle models of ``--car``: the paper's half-car, or the half-car with a driver's seat
+(whose seat spring k_seat and damper c_seat are then optimized too)."""
 DESIGN = {"k3": "front spring, N/m", "k4": "rear spring, N/m", "c1": "front damper, N s/m",
           "c2": "rear damper, N s/m"}
 
@@ -85,6 +93,10 @@ def _add_road(parser: argparse.ArgumentParser) -> None:
 def _add_car(parser: argparse.ArgumentParser) -> None:
     car = HalfCar()
     group = parser.add_argument_group("car (defaults: the package's HalfCar)")
+    group.add_argument("--car", choices=sorted(CARS), default="half",
+                       help="half: the paper's 4-DOF half-car (default); seated: with a driver's "
+                            "seat (5 DOF; k_seat, c_seat optimized too, seat_acceleration_wk "
+                            "available as an objective)")
     for name, text in CAR_PARAMETERS.items():
         low, high, _ = CAR_RANGES[name]
         group.add_argument(f"--{name}", type=float, default=getattr(car, name),
@@ -126,7 +138,8 @@ def _parser() -> argparse.ArgumentParser:
     group.add_argument("--crossover", default="sbx", choices=["sbx", "one_point"])
     group.add_argument("--mutation", default="polynomial", choices=["polynomial", "random_reset"])
     group.add_argument("--objectives", default=",".join(PAPER_OBJECTIVES),
-                       help=f"comma-separated, from {', '.join(OBJECTIVES)}")
+                       help=f"comma-separated, from {', '.join(OBJECTIVES)} (and "
+                            "seat_acceleration, seat_acceleration_wk with --car seated)")
     group.add_argument("--with-tyres", action="store_true",
                        help="also optimize the tyre stiffnesses k1, k2")
     group.add_argument("--travel-limit", type=float, default=None,
@@ -180,24 +193,28 @@ def _road(arguments) -> RandomRoad:
 
 
 def _car(arguments) -> HalfCar:
-    return HalfCar().replace(**{name: getattr(arguments, name) for name in CAR_PARAMETERS})
+    model = CARS[arguments.car]
+    return model().replace(**{name: getattr(arguments, name) for name in CAR_PARAMETERS})
 
 
 def _settings(arguments) -> dict:
     """Everything that decides the run, as plain JSON-able values."""
     keys = ["roughness", "length", "step", "min_wavelength", "max_wavelength", "velocity",
-            "road_seed", *CAR_PARAMETERS, "method", "duration", "dt", "pop_size", "generations",
-            "seed", "crossover", "mutation", "objectives", "with_tyres", "travel_limit"]
+            "road_seed", "car", *CAR_PARAMETERS, "method", "duration", "dt", "pop_size",
+            "generations", "seed", "crossover", "mutation", "objectives", "with_tyres",
+            "travel_limit"]
     return {key: getattr(arguments, key) for key in keys}
 
 
 def _problem(arguments):
-    from suspension.problem import VARIABLES, SuspensionProblem
+    from suspension.problem import SuspensionProblem
 
     objectives = tuple(name.strip() for name in arguments.objectives.split(",") if name.strip())
+    car = _car(arguments)
+    tyres = ("k1", "k2") if arguments.with_tyres else ()
     return SuspensionProblem(
-        car=_car(arguments), road=_road(arguments), velocity=arguments.velocity,
-        objectives=objectives, variables=VARIABLES if arguments.with_tyres else VARIABLES[:4],
+        car=car, road=_road(arguments), velocity=arguments.velocity,
+        objectives=objectives, variables=car.design_parameters + tyres,
         method=arguments.method, travel_limit=arguments.travel_limit,
         duration=arguments.duration, dt=arguments.dt,
     )
@@ -224,16 +241,35 @@ def _gigabytes(count: float) -> str:
     return f"{count / 1e9:.3g} GB"
 
 
-def _check_work(arguments, designs: int) -> None:
+def optimize_bytes(pop_size: int, generations: int, n_var: int, n_obj: int) -> float:
+    """Estimated peak memory of ``suspension optimize`` above the interpreter's, bytes.
+
+    Linear in the population: :data:`OPTIMIZE_BYTES_PER_DESIGN` per design for the generation
+    being made; with 4 or more objectives, the blocked sort's ``RANK_BLOCK x 2 N x n_obj``
+    booleans (measured: +40 MB at N = 20 000, 4 objectives; predicted 41 MB); plus what the run
+    keeps of every generation (the checkpoint's population ``X``, ``F`` with violation, rank and
+    crowding, and the first front's ``X``, ``F``): about ``16 (n_var + n_obj) + 64`` bytes per
+    design and generation (176 for the paper's problem; measured 178 at N = 5 000 over 40
+    generations).
+    """
+    from suspension.multiobjective import RANK_BLOCK
+
+    sort = RANK_BLOCK * 2 * pop_size * n_obj if n_obj >= 4 else 0
+    history = (16 * (n_var + n_obj) + 64) * pop_size * generations
+    return float(OPTIMIZE_BYTES_PER_DESIGN * pop_size + sort + history)
+
+
+def _check_work(arguments, designs: int, n_var: int = 4, n_obj: int = 3) -> None:
     """Refuse, before it starts, work whose memory is estimated above :data:`MEMORY_LIMIT`."""
     if arguments.allow_large:
         return
     estimates = []
     if arguments.command == "optimize":
-        pairs = (2 * designs) ** 2
-        estimates.append((SORT_BYTES_PER_PAIR * pairs,
-                          f"--pop-size {designs}: the non-dominated sort of the {2 * designs} "
-                          f"parents and offspring holds {2 * designs} x {2 * designs} matrices"))
+        estimates.append((optimize_bytes(designs, arguments.generations, n_var, n_obj),
+                          f"--pop-size {designs} for --generations {arguments.generations} "
+                          f"(memory linear in the population: {OPTIMIZE_BYTES_PER_DESIGN} bytes a "
+                          f"design for the generation being made, {16 * (n_var + n_obj) + 64} "
+                          "for each generation kept)"))
     if arguments.method != "frequency":
         steps = arguments.duration / arguments.dt
         estimates.append((TIME_DOMAIN_BYTES_PER_STEP * steps * designs,
@@ -389,8 +425,8 @@ def _optimize(arguments) -> int:
         raise UserError("--resume continues a run and --force starts it over: give one of them")
     _check_common(arguments)
     paths = _paths(arguments)
-    _check_work(arguments, arguments.pop_size)
     problem = _problem(arguments)
+    _check_work(arguments, arguments.pop_size, len(problem.variables), len(problem.objectives))
     _check_explicit_steps(arguments, problem.car.replace(  # the stiffest corner of the bounds
         **dict(zip(problem.variables, problem.bounds[:, 1], strict=True))))
     settings = _settings(arguments)
@@ -400,7 +436,7 @@ def _optimize(arguments) -> int:
                       "(--travel-limit)")
     run_files = results.RunFiles(
         paths["--output"], paths["--json"], settings, problem.objectives, problem.variables,
-        extra={"units": {name: UNITS[name] for name in problem.objectives},
+        extra={"units": dict(zip(problem.objectives, problem.units)),
                "constraint": constraint,
                "violation_unit": "m (total RMS travel above the limit; 0 = feasible)"},
         constraint=constraint)
@@ -462,9 +498,12 @@ def _evaluate(arguments) -> int:
                                                      c1=arguments.c1, c2=arguments.c2))
     names = ("body_acceleration", "body_acceleration_wk", "travel_front", "travel_rear",
              "tire_force_front", "tire_force_rear")
+    names += tuple(f"{name}{suffix}" for name in car.comfort_outputs if name not in names
+                   for suffix in ("", "_wk"))
+    units = car.vehicle().unit_of
     values = objective_matrix(design, car, _road(arguments), arguments.velocity, names,
                               method=arguments.method, duration=arguments.duration,
-                              dt=arguments.dt)[0]
+                              dt=arguments.dt, parameters=tuple(DESIGN))[0]
     if not np.all(np.isfinite(values)):
         raise UserError(f"the responses of this design are not finite ({values.tolist()}): its "
                         "parameters are outside what the model can compute")
@@ -474,8 +513,8 @@ def _evaluate(arguments) -> int:
           f"method {arguments.method}")
     print(f"{'RMS output':<24}{'value':>14}  unit")
     for name, value in zip(names, values):
-        print(f"{name:<24}{value:>14.6g}  {UNITS[name]}")
-    weighted = values[names.index("body_acceleration_wk")]
+        print(f"{name:<24}{value:>14.6g}  {units[name]}")
+    weighted = values[names.index(f"{car.comfort_outputs[-1]}_wk")]  # at the seat if there is one
     print(f"comfort (ISO 2631-1 Annex C, a_w = {weighted:.3f} m/s^2): "
           f"{' / '.join(comfort_class(weighted))}")
     return 0

@@ -36,7 +36,7 @@ import random
 import sys
 import threading
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
@@ -95,7 +95,6 @@ class Task:
     atol: float = 1e-12
     unit: str = ""
     general_hint: str = ""
-    extra: dict = field(default_factory=dict)
     hidden_cases: Callable[[], Sequence[Case]] | None = None
     time_limit: float = TIME_LIMIT
 
