@@ -30,7 +30,7 @@ def test_optimize_writes_both_files_in_the_paper_format(tmp_path, capsys):
     fronts, objectives, variables = results.read_text(output)
     assert objectives == ["body_acceleration", "travel_front", "travel_rear"]
     assert variables == ["k3", "k4", "c1", "c2"]
-    assert [front.generation for front in fronts] == [1, 2, 3, 4, 5, 6]
+    assert [front.number for front in fronts] == [1, 2, 3, 4, 5, 6]
     record = results.read_json(tmp_path / "run.json")
     assert record["settings"]["pop_size"] == 12 and record["settings"]["seed"] == 5
     for text_front, json_front in zip(fronts, record["generations"]):

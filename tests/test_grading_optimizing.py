@@ -224,7 +224,7 @@ def test_the_results_file_task_reads_what_the_command_line_writes(tmp_path):
                      "--no-progress", "--output", str(output)]) == 0
     generation, F, X = right_read_results(output.read_text())
     fronts, _, _ = results.read_text(output)
-    assert np.array_equal(generation, np.concatenate([[f.generation] * len(f.F) for f in fronts]))
+    assert np.array_equal(generation, np.concatenate([[f.number] * len(f.F) for f in fronts]))
     assert np.array_equal(F, np.vstack([f.F for f in fronts]))
     assert np.array_equal(X, np.vstack([f.X for f in fronts]))
 

@@ -21,9 +21,10 @@ def fronts(count=3, seed=0, infeasible=False):
 
 
 def test_one_generation_type_shared_with_the_optimizer():
-    assert results.GenerationFront is Generation
-    front = results.GenerationFront(4, np.ones((2, 4)), np.ones((2, 3)))
-    assert front.generation == front.number == 4
+    assert results.Generation is Generation
+    front = results.Generation(4, np.ones((2, 4)), np.ones((2, 3)))
+    assert front.number == 4
+    assert not hasattr(results, "GenerationFront") and not hasattr(front, "generation")  # one name
     np.testing.assert_array_equal(front.violation, [0.0, 0.0])
 
 

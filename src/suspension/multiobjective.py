@@ -1447,11 +1447,6 @@ class Generation:
         if self.violation is None:
             object.__setattr__(self, "violation", _readonly(np.zeros(len(self.F))))
 
-    @property
-    def generation(self) -> int:
-        """The generation's number (the name the results files use), same as ``number``."""
-        return self.number
-
 
 @dataclass(frozen=True)
 class Checkpoint:

@@ -45,11 +45,8 @@ FORMAT_VERSION = 2
 INFEASIBLE = "# infeasible: violation "
 RUN = "# run "
 
-#: The name the chapters use for one generation's front: the same type as ``Generation``.
-GenerationFront = Generation
-
 __all__ = [
-    "FORMAT_VERSION", "Generation", "GenerationFront", "RunFiles", "checkpoint_path",
+    "FORMAT_VERSION", "Generation", "RunFiles", "checkpoint_path",
     "format_generation", "format_json", "format_text", "generation_json", "read_json",
     "read_text", "run_id", "write_atomically",
 ]

@@ -27,7 +27,7 @@ from suspension.problem import (
     default_bounds,
     knee_point,
 )
-from suspension.results import GenerationFront, format_text
+from suspension.results import Generation, format_text
 from suspension.road import RandomRoad
 
 TWO_PI = 2.0 * np.pi
@@ -314,7 +314,7 @@ register(
 
 
 def _stacked(fronts):
-    generation = np.concatenate([np.full(len(front.F), front.generation) for front in fronts])
+    generation = np.concatenate([np.full(len(front.F), front.number) for front in fronts])
     return (generation, np.vstack([front.F for front in fronts]),
             np.vstack([front.X for front in fronts]))
 
@@ -323,9 +323,9 @@ def _results_cases(hidden=False):
     if hidden:
         run = _small_run()
         rng = np.random.default_rng(12)
-        fronts = [GenerationFront(g.number, np.asarray(g.X), np.asarray(g.F))
+        fronts = [Generation(g.number, np.asarray(g.X), np.asarray(g.F))
                   for g in run.history[4:7]]
-        two = [GenerationFront(5, rng.uniform(0.0, 1.0, (2, 3)), rng.uniform(0.0, 9.0, (2, 4)))]
+        two = [Generation(5, rng.uniform(0.0, 1.0, (2, 3)), rng.uniform(0.0, 9.0, (2, 4)))]
         return [
             Case((format_text(fronts, PAPER_OBJECTIVES, ("k3", "k4", "c1", "c2")),),
                  _stacked(fronts), "generations 5 to 7 of a small run"),
@@ -333,11 +333,11 @@ def _results_cases(hidden=False):
                  _stacked(two), "one generation numbered 5, 4 objectives and 3 variables"),
         ]
     run = _small_run()
-    paper = [GenerationFront(g.number, np.asarray(g.X), np.asarray(g.F)) for g in run.history[:4]]
+    paper = [Generation(g.number, np.asarray(g.X), np.asarray(g.F)) for g in run.history[:4]]
     rng = np.random.default_rng(11)
-    tyres = [GenerationFront(1, rng.uniform(5e3, 3e5, (3, 6)), rng.uniform(0.0, 1.0, (3, 2))),
-             GenerationFront(2, rng.uniform(5e3, 3e5, (1, 6)), rng.uniform(0.0, 1.0, (1, 2)))]
-    last_single = paper[:2] + [GenerationFront(3, paper[2].X[:1], paper[2].F[:1])]
+    tyres = [Generation(1, rng.uniform(5e3, 3e5, (3, 6)), rng.uniform(0.0, 1.0, (3, 2))),
+             Generation(2, rng.uniform(5e3, 3e5, (1, 6)), rng.uniform(0.0, 1.0, (1, 2)))]
+    last_single = paper[:2] + [Generation(3, paper[2].X[:1], paper[2].F[:1])]
     cases = []
     for fronts, objective_names, variable_names, label in (
         (paper, PAPER_OBJECTIVES, ("k3", "k4", "c1", "c2"),
