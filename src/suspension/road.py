@@ -261,10 +261,6 @@ def _sum_of_cosines(x, wavenumbers, amplitudes, phases, derivative: bool = False
     return out.reshape(points.shape)[()]
 
 
-def _velocity(value: object, default: float | None = None) -> float:
-    return check.velocity(value, default)
-
-
 def _wheelbase(value: object) -> float:
     if value is None:
         raise ValueError(
@@ -353,13 +349,13 @@ class HarmonicRoad:
             How long after the front tyre this tyre reaches a point, s (the rear tyre:
             ``wheelbase / velocity``).
         """
-        v = _velocity(velocity)
+        v = check.velocity(velocity)
         lag = check.as_real("delay", delay)
         return self.height(v * (check.finite_array("t", t) - lag))
 
     def rate_at_time(self, t, velocity: float | None = None, delay: float = 0.0):
         """Vertical road velocity under a tyre (m/s): ``velocity * h'(velocity (t - delay))``."""
-        v = _velocity(velocity)
+        v = check.velocity(velocity)
         lag = check.as_real("delay", delay)
         return v * self.slope(v * (check.finite_array("t", t) - lag))
 
@@ -368,19 +364,19 @@ class HarmonicRoad:
 
         The rear tyre follows at ``wheelbase / velocity`` seconds: ``q2(t) = q1(t - L / v)``.
         """
-        v = _velocity(velocity)
+        v = check.velocity(velocity)
         delay = _wheelbase(wheelbase) / v
         return self.at_time(t, v), self.at_time(t, v, delay)
 
     def wheel_rates(self, t, velocity: float | None = None, wheelbase: float | None = None):
         """Vertical road velocities ``(q1', q2')`` (m/s) under the front and rear tyre."""
-        v = _velocity(velocity)
+        v = check.velocity(velocity)
         delay = _wheelbase(wheelbase) / v
         return self.rate_at_time(t, v), self.rate_at_time(t, v, delay)
 
     def temporal_frequencies(self, velocity: float) -> np.ndarray:
         """Frequencies ``f_i = n_i v`` (Hz) at which a car at ``velocity`` (m/s) meets them."""
-        return self.wavenumbers * _velocity(velocity)
+        return self.wavenumbers * check.velocity(velocity)
 
     def complex_amplitudes(self) -> tuple[np.ndarray, np.ndarray]:
         """Distinct wavenumbers (cycles/m) and the complex amplitude ``sum A_i exp(j phi_i)`` (m)
@@ -664,11 +660,11 @@ class RandomRoad:
         ``h(velocity (t - delay))`` with this road's own ``velocity`` unless one is given (m/s);
         ``delay`` (s) shifts the tyre back in time, e.g. ``wheelbase / velocity`` for the rear.
         """
-        return self.harmonics.at_time(t, _velocity(velocity, self.velocity), delay)
+        return self.harmonics.at_time(t, check.velocity(velocity, self.velocity), delay)
 
     def rate_at_time(self, t, velocity: float | None = None, delay: float = 0.0):
         """Vertical road velocity (m/s) under the tyre at times ``t`` (s)."""
-        return self.harmonics.rate_at_time(t, _velocity(velocity, self.velocity), delay)
+        return self.harmonics.rate_at_time(t, check.velocity(velocity, self.velocity), delay)
 
     def wheel_inputs(self, t, velocity: float | None = None, wheelbase: float | None = None):
         """Road heights ``(q1, q2)`` (m) under the front and rear tyre at times ``t`` (s).
@@ -676,15 +672,15 @@ class RandomRoad:
         Call as ``road.wheel_inputs(t, wheelbase=car.a + car.b)``; ``velocity`` (m/s) defaults to
         the road's own. The rear input is the front one delayed by ``wheelbase / velocity``.
         """
-        return self.harmonics.wheel_inputs(t, _velocity(velocity, self.velocity), wheelbase)
+        return self.harmonics.wheel_inputs(t, check.velocity(velocity, self.velocity), wheelbase)
 
     def wheel_rates(self, t, velocity: float | None = None, wheelbase: float | None = None):
         """Vertical road velocities ``(q1', q2')`` (m/s) under the front and rear tyre."""
-        return self.harmonics.wheel_rates(t, _velocity(velocity, self.velocity), wheelbase)
+        return self.harmonics.wheel_rates(t, check.velocity(velocity, self.velocity), wheelbase)
 
     def temporal_frequencies(self, velocity: float | None = None) -> np.ndarray:
         """Frequencies ``n_i v`` (Hz) of the harmonics at ``velocity`` (default: the road's)."""
-        return self.harmonics.temporal_frequencies(_velocity(velocity, self.velocity))
+        return self.harmonics.temporal_frequencies(check.velocity(velocity, self.velocity))
 
     def complex_amplitudes(self) -> tuple[np.ndarray, np.ndarray]:
         """Wavenumbers (cycles/m) and complex amplitudes ``A_i exp(j phi_i)`` (m)."""
@@ -760,13 +756,13 @@ class BumpRoad:
             How long after the front tyre this tyre reaches a point, s (the rear tyre:
             ``wheelbase / velocity``).
         """
-        v = _velocity(velocity)
+        v = check.velocity(velocity)
         lag = check.as_real("delay", delay)
         return self.height(v * (check.finite_array("t", t) - lag))
 
     def rate_at_time(self, t, velocity: float | None = None, delay: float = 0.0):
         """Vertical road velocity under a tyre (m/s): ``velocity * h'(velocity (t - delay))``."""
-        v = _velocity(velocity)
+        v = check.velocity(velocity)
         lag = check.as_real("delay", delay)
         return v * self.slope(v * (check.finite_array("t", t) - lag))
 
@@ -776,13 +772,13 @@ class BumpRoad:
         The rear tyre follows at ``wheelbase / velocity`` seconds (wheelbase in m, velocity in
         m/s): ``q2(t) = q1(t - wheelbase / velocity)``.
         """
-        v = _velocity(velocity)
+        v = check.velocity(velocity)
         delay = _wheelbase(wheelbase) / v
         return self.at_time(t, v), self.at_time(t, v, delay)
 
     def wheel_rates(self, t, velocity: float | None = None, wheelbase: float | None = None):
         """Vertical road velocities ``(q1', q2')`` (m/s) under the front and rear tyre."""
-        v = _velocity(velocity)
+        v = check.velocity(velocity)
         delay = _wheelbase(wheelbase) / v
         return self.rate_at_time(t, v), self.rate_at_time(t, v, delay)
 
