@@ -43,6 +43,27 @@ def test_rms_response_at_an_absurd_speed_raises_instead_of_returning_inf():
     assert np.isfinite(rms_response(HalfCar(), RandomRoad(), 150.0)["body_acceleration"])
 
 
+@pytest.mark.parametrize("velocity", [1e300, 1e-300, -3.0])
+def test_every_model_and_solver_uses_the_one_velocity_check(velocity):
+    """LinearModel.frequency_response, batched_frequency_response, the seated car and
+    SuspensionProblem refuse an absurd speed with the same range message."""
+    from suspension.frequency import batched_frequency_response
+    from suspension.problem import SuspensionProblem
+    from suspension.seated_car import SeatedHalfCar
+
+    message = "velocity must be (positive, )?between 0.01 and 150 m/s"
+    calls = [
+        lambda: HalfCar().frequency_response([1.0, 2.0], velocity=velocity),
+        lambda: SeatedHalfCar().frequency_response([1.0], velocity=velocity),
+        lambda: batched_frequency_response(HalfCar(), [1.0], velocity=velocity),
+        lambda: SuspensionProblem(velocity=velocity),
+    ]
+    for call in calls:
+        with pytest.raises(ValueError, match=message):
+            call()
+    assert np.isfinite(HalfCar().frequency_response([1.0], velocity=np.inf)).all()  # no delay
+
+
 def test_best_within_limit_names_a_limit_that_is_not_a_number():
     with pytest.raises(ValueError, match="limit must be a real number, got '0.01'"):
         best_within_limit([[1.0, 0.005, 0.004]], "0.01")
