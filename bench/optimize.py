@@ -27,9 +27,24 @@ run per evaluated design; the output says so.
 
 BLAS runs single-threaded (``OPENBLAS_NUM_THREADS=1`` unless set), as in bench/evaluate.py.
 
+With ``--file-cost`` it measures instead what the command line's results files cost per
+generation, for runs of 100, 400 and 800 generations (population 100, frequency method):
+``suspension optimize`` runs in a subprocess and every call of its per-generation callback (which
+writes the files) is timed. The cost must not grow with the number of generations (before issue
+11 both files were rewritten in full, with fsync, after every generation: quadratic in the run).
+``--source DIR`` adds the same measurement for another checkout's ``src`` folder (e.g. the code
+before a change), side by side in the same run.
+
+Measured (issue 11; 2 shared cores under a load average of about 8, so the figures are noisy;
+``--source`` the code before, ``this`` after), files' cost per generation, median of the last 50
+generations: 100 generations 29.2 -> 31.8 ms, 400 generations 110.8 -> 27.9 ms, 800 generations
+293.3 -> 21.5 ms; whole 800-generation run 173 -> 61 s (125 -> 20 s of it writing files). The
+cost after is flat (three fsyncs per generation), the cost before grew with the run.
+
 Usage::
 
     python bench/optimize.py [--repeats 3] [--budget 120]
+    python bench/optimize.py --file-cost [--generations 100,400,800] [--source OLD/src]
 """
 
 from __future__ import annotations
@@ -40,8 +55,12 @@ for _variable in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
     os.environ.setdefault(_variable, "1")
 
 import argparse  # noqa: E402
+import json  # noqa: E402
+import subprocess  # noqa: E402
 import sys  # noqa: E402
+import tempfile  # noqa: E402
 import time  # noqa: E402
+from pathlib import Path  # noqa: E402
 
 import numpy as np  # noqa: E402
 import scipy.integrate  # noqa: E402
@@ -103,8 +122,71 @@ def timed_run(problem: SuspensionProblem, budget: float | None):
     return time.perf_counter() - start, result
 
 
+# Run in a subprocess with a given source folder first on the import path: time every call of
+# the command line's per-generation callback (the writing of the results files), whatever code
+# the command line has, by wrapping the callback it hands to SuspensionProblem.optimize.
+FILE_COST_DRIVER = """
+import json, sys, time
+from suspension import cli, problem
+seconds = []
+real_optimize = problem.SuspensionProblem.optimize
+def optimize(self, *arguments, callback=None, **options):
+    def timed(record):
+        start = time.perf_counter()
+        stop = callback(record)
+        seconds.append(time.perf_counter() - start)
+        return stop
+    return real_optimize(self, *arguments, callback=timed, **options)
+problem.SuspensionProblem.optimize = optimize
+start = time.perf_counter()
+cli.main(["optimize", "--pop-size", "100", "--generations", sys.argv[1], "--seed", "0",
+          "--no-progress", "--output", sys.argv[2]])
+print(json.dumps({"total": time.perf_counter() - start, "files": seconds}))
+"""
+
+
+def _file_cost_run(count: int, source: Path) -> dict:
+    """Total time and per-generation file-writing times of one CLI run of ``count`` generations."""
+    environment = dict(os.environ, PYTHONPATH=str(source))
+    with tempfile.TemporaryDirectory() as folder:
+        completed = subprocess.run(
+            [sys.executable, "-c", FILE_COST_DRIVER, str(count), str(Path(folder) / "run.txt")],
+            check=True, env=environment, capture_output=True, text=True)
+    return json.loads(completed.stdout.splitlines()[-1])
+
+
+def file_cost(generations: list[int], sources: dict[str, Path]) -> int:
+    """Per-generation cost of the results files, for each source folder and run length."""
+    print("suspension optimize --pop-size 100 --generations N --seed 0 (frequency method); "
+          "time spent writing the results files after each generation")
+    header = (f"{'code':8s} {'N':>5s} {'run (s)':>9s} {'files (s)':>10s} {'per generation':>15s} "
+              f"{'median, last 50':>16s}")
+    print(header)
+    print("-" * len(header))
+    last = {}
+    for count in generations:
+        for label, source in sources.items():
+            run = _file_cost_run(count, source)
+            seconds = np.array(run["files"])
+            last[label, count] = float(np.median(seconds[-50:]))
+            print(f"{label:8s} {count:5d} {run['total']:9.2f} {seconds.sum():10.2f} "
+                  f"{1e3 * seconds.mean():12.2f} ms {1e3 * last[label, count]:13.2f} ms")
+    print()
+    for label in sources:
+        ratio = last[label, generations[-1]] / last[label, generations[0]]
+        print(f"{label}: per-generation file cost at the end of a {generations[-1]}-generation "
+              f"run / of a {generations[0]}-generation run (medians of the last 50): {ratio:.2f}")
+    return 0
+
+
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--file-cost", action="store_true",
+                        help="measure the results files' cost per generation instead")
+    parser.add_argument("--generations", default="100,400,800",
+                        help="--file-cost: comma-separated run lengths")
+    parser.add_argument("--source", type=Path, default=None,
+                        help="--file-cost: another checkout's src folder, measured beside this one")
     parser.add_argument("--repeats", type=int, default=3,
                         help="single solve_ivp evaluations timed (best taken)")
     parser.add_argument("--budget", type=float, default=120.0,
@@ -112,6 +194,11 @@ def main(argv=None) -> int:
     args = parser.parse_args(argv)
     if args.repeats < 1:
         parser.error("--repeats must be at least 1")
+    if args.file_cost:
+        sources = {"this": Path(__file__).resolve().parents[1] / "src"}
+        if args.source is not None:
+            sources = {"source": args.source.resolve(), **sources}
+        return file_cost([int(n) for n in args.generations.split(",")], sources)
 
     car = HalfCar()
     road = RandomRoad(roughness="C", velocity=VELOCITY, seed=0)

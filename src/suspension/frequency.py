@@ -257,11 +257,7 @@ def _responses_chunk(model: _Arrays, omega: np.ndarray, Q: np.ndarray, rows):
 
 
 def _check_velocity(velocity, road):
-    if velocity is None:
-        velocity = getattr(road, "velocity", None)
-        if velocity is None:
-            raise ValueError("velocity (m/s, > 0) is needed for a HarmonicRoad")
-    return check.positive("velocity", velocity, "m/s")
+    return check.velocity(velocity, getattr(road, "velocity", None))
 
 
 def batched_frequency_response(
@@ -304,7 +300,7 @@ def batched_frequency_response(
     frequencies = check.finite_array("frequencies_hz", frequencies_hz).ravel()
     names = _check_outputs(outputs, vehicle.outputs)
     delayed = wheelbase_delay and velocity is not None
-    v = check.positive("velocity", velocity, "m/s") if delayed else None
+    v = check.velocity(velocity) if delayed else None
     delays = vehicle.delays(v, delayed)
     rows = [vehicle.outputs.index(name) for name in names]
     model = _solver_arrays(vehicle)

@@ -146,7 +146,7 @@ class HalfCar(LinearModel):
 
     def rear_delay(self, velocity: float) -> float:
         """Time (s) by which the rear tyre follows the front one at ``velocity`` (m/s)."""
-        return self.wheelbase / check.positive("velocity", velocity, "m/s")
+        return self.wheelbase / check.velocity(velocity)
 
     def tuned_elements(self) -> tuple[tuple[str, str, float, str], ...]:
         """Each suspension spring, its damper, the static body mass it carries (kg) and its band.

@@ -68,8 +68,23 @@ MIN_FACTOR = 0.2
 MAX_FACTOR = 10.0
 
 
+#: Default bound on the steps (accepted and rejected) of one :func:`solve_rk45` run. A 10 s
+#: half-car run on the paper's road takes about 3 700 (some 4 s); 100 000 allows runs 25 times
+#: longer and stops a stiff design (``k3 = 1e12 N/m`` needs millions) after a couple of minutes.
+MAX_ATTEMPTS = 100_000
+
+
 class IntegrationError(RuntimeError):
     """The adaptive integrator could not continue (the step size fell to round-off level)."""
+
+
+def _too_much_work(max_attempts: int, t: float, t1: float, h: float) -> IntegrationError:
+    return IntegrationError(
+        f"the adaptive RK45 run took {max_attempts} steps (max_attempts) and reached only "
+        f"t = {t:.3g} s of {t1:g} s, with steps of {h:.2g} s: the system is too stiff for an "
+        "explicit method; use method 'exact' (the exact discretization of a linear system), "
+        "or raise max_attempts"
+    )
 
 
 def _frozen(array) -> np.ndarray:
@@ -532,6 +547,7 @@ def solve_rk45(
     max_step: float = np.inf,
     first_step: float | None = None,
     *,
+    max_attempts: int = MAX_ATTEMPTS,
     tableau: ButcherTableau = DORMAND_PRINCE,
     callback: Callable[[Attempt], object] | None = None,
 ) -> Solution:
@@ -563,6 +579,11 @@ def solve_rk45(
         Largest allowed step, s (default unlimited).
     first_step : float, optional
         Size of the first step, s; default chosen by :func:`initial_step`.
+    max_attempts : int, keyword-only
+        Bound on the work: at most this many steps are tried (accepted and rejected together,
+        ``n_stages`` evaluations of ``fun`` each). An explicit method on a stiff system (a very
+        stiff spring) needs steps far shorter than the motion it resolves; the bound turns an
+        hours-long run into a clear error. Default :data:`MAX_ATTEMPTS`.
     tableau : ButcherTableau, keyword-only
         An embedded pair (with error weights ``E`` and ``error_order``; with a dense-output
         matrix ``P`` if ``t_eval`` is given). Default :data:`DORMAND_PRINCE`.
@@ -579,9 +600,11 @@ def solve_rk45(
     Raises
     ------
     IntegrationError
-        If the step size falls below round-off level (a singular or extremely stiff problem).
+        If the step size falls below round-off level (a singular or extremely stiff problem),
+        or the run needs more than ``max_attempts`` steps.
     """
     t0, t1, y = _check_problem(fun, t_span, y0)
+    max_attempts = check.positive_int("max_attempts", max_attempts, minimum=1)
     rtol = check.as_real("rtol", rtol)
     if rtol < 100.0 * np.finfo(float).eps:
         raise ValueError(f"rtol must be at least 100 * machine epsilon (2.2e-14), got {rtol!r}")
@@ -623,6 +646,8 @@ def solve_rk45(
         h_abs = min(max(h_abs, min_step), max_step)
         rejected = False
         while True:
+            if len(steps) + n_rejected >= max_attempts:
+                raise _too_much_work(max_attempts, t, t1, h_abs)
             if h_abs < min_step:
                 raise IntegrationError(
                     f"step size {h_abs:.3g} s fell below round-off level at t = {t!r} s"
@@ -720,6 +745,8 @@ def solve_rk45_batch(
     atol=1e-9,
     max_step: float = np.inf,
     forcing: Callable | None = None,
+    *,
+    max_attempts: int = MAX_ATTEMPTS,
 ) -> Solution:
     """Integrate N systems ``dy_i/dt = f_i(t, y_i)`` together by Dormand-Prince 5(4).
 
@@ -749,6 +776,8 @@ def solve_rk45_batch(
         ``forcing(t, h) -> G``, the time-only part of the right-hand side at the stage times
         ``t + C[1:] h`` of a step from ``t`` of size ``h`` (``h = 0`` asks for time ``t``
         alone), shape (s - 1, N, n) or broadcastable to it; ``dY/dt = fun(t, Y) + G``.
+    max_attempts : int
+        Bound on the shared steps tried, as in :func:`solve_rk45`.
 
     Returns
     -------
@@ -764,6 +793,7 @@ def solve_rk45_batch(
     if y.ndim != 2 or y.size == 0:
         raise ValueError(f"y0 must be an (N, n) array, one row per system, got shape {y.shape}")
     y = y.copy()
+    max_attempts = check.positive_int("max_attempts", max_attempts, minimum=1)
     rtol = check.as_real("rtol", rtol)
     if rtol < 100.0 * np.finfo(float).eps:
         raise ValueError(f"rtol must be at least 100 * machine epsilon (2.2e-14), got {rtol!r}")
@@ -824,6 +854,8 @@ def solve_rk45_batch(
         h_abs = min(max(h_abs, min_step), max_step)
         rejected = False
         while True:
+            if len(steps) + n_rejected >= max_attempts:
+                raise _too_much_work(max_attempts, t, t1, h_abs)
             if h_abs < min_step:
                 raise IntegrationError(
                     f"step size {h_abs:.3g} s fell below round-off level at t = {t!r} s"

@@ -122,12 +122,8 @@ class SuspensionProblem:
         available = available_objectives(self.car.vehicle())
         object.__setattr__(self, "objectives", check_objectives(self.objectives, available))
         object.__setattr__(self, "variables", check_parameters(self.car, self.variables, "variables"))
-        if self.velocity is None:
-            velocity = getattr(self.road, "velocity", None)
-            if velocity is None:
-                raise ValueError("velocity (m/s, > 0) is needed for a road without its own")
-            object.__setattr__(self, "velocity", velocity)
-        object.__setattr__(self, "velocity", check.positive("velocity", self.velocity, "m/s"))
+        velocity = check.velocity(self.velocity, getattr(self.road, "velocity", None))
+        object.__setattr__(self, "velocity", velocity)
         bounds = default_bounds(self.car, self.variables) if self.bounds is None else self.bounds
         bounds = check.finite_array("bounds", bounds, ndim=2)
         if bounds.shape != (len(self.variables), 2):
@@ -238,6 +234,7 @@ def best_within_limit(F, limit: float, objective: int = 0, limited: Sequence[int
         If no design meets the limit, or the columns are not in ``F``.
     """
     F = check.finite_array("F", F, ndim=2)
+    limit = check.as_real("limit", limit)
     columns = list(limited)
     if not all(0 <= c < F.shape[1] for c in [objective, *columns]):
         raise ValueError(

@@ -261,14 +261,6 @@ def _sum_of_cosines(x, wavenumbers, amplitudes, phases, derivative: bool = False
     return out.reshape(points.shape)[()]
 
 
-def _velocity(value: object, default: float | None = None) -> float:
-    if value is None:
-        if default is None:
-            raise ValueError("velocity (m/s, > 0) is needed to turn distance into time")
-        return default
-    return check.positive("velocity", value, "m/s")
-
-
 def _wheelbase(value: object) -> float:
     if value is None:
         raise ValueError(
@@ -357,13 +349,13 @@ class HarmonicRoad:
             How long after the front tyre this tyre reaches a point, s (the rear tyre:
             ``wheelbase / velocity``).
         """
-        v = _velocity(velocity)
+        v = check.velocity(velocity)
         lag = check.as_real("delay", delay)
         return self.height(v * (check.finite_array("t", t) - lag))
 
     def rate_at_time(self, t, velocity: float | None = None, delay: float = 0.0):
         """Vertical road velocity under a tyre (m/s): ``velocity * h'(velocity (t - delay))``."""
-        v = _velocity(velocity)
+        v = check.velocity(velocity)
         lag = check.as_real("delay", delay)
         return v * self.slope(v * (check.finite_array("t", t) - lag))
 
@@ -372,19 +364,19 @@ class HarmonicRoad:
 
         The rear tyre follows at ``wheelbase / velocity`` seconds: ``q2(t) = q1(t - L / v)``.
         """
-        v = _velocity(velocity)
+        v = check.velocity(velocity)
         delay = _wheelbase(wheelbase) / v
         return self.at_time(t, v), self.at_time(t, v, delay)
 
     def wheel_rates(self, t, velocity: float | None = None, wheelbase: float | None = None):
         """Vertical road velocities ``(q1', q2')`` (m/s) under the front and rear tyre."""
-        v = _velocity(velocity)
+        v = check.velocity(velocity)
         delay = _wheelbase(wheelbase) / v
         return self.rate_at_time(t, v), self.rate_at_time(t, v, delay)
 
     def temporal_frequencies(self, velocity: float) -> np.ndarray:
         """Frequencies ``f_i = n_i v`` (Hz) at which a car at ``velocity`` (m/s) meets them."""
-        return self.wavenumbers * _velocity(velocity)
+        return self.wavenumbers * check.velocity(velocity)
 
     def complex_amplitudes(self) -> tuple[np.ndarray, np.ndarray]:
         """Distinct wavenumbers (cycles/m) and the complex amplitude ``sum A_i exp(j phi_i)`` (m)
@@ -456,7 +448,7 @@ class RandomRoad:
         step = check.positive("step", self.step, "m")
         shortest = check.positive("min_wavelength", self.min_wavelength, "m")
         longest = check.positive("max_wavelength", self.max_wavelength, "m")
-        velocity = check.positive("velocity", self.velocity, "m/s")
+        velocity = check.velocity(self.velocity)
         seed = check.positive_int("seed", self.seed, minimum=0)
         if shortest >= longest:
             raise ValueError(
@@ -498,7 +490,7 @@ class RandomRoad:
             )
         if count > _MAX_HARMONICS:
             raise ValueError(
-                f"length / min_wavelength gives {count} harmonics, more than the {_MAX_HARMONICS} "
+                f"length / min_wavelength gives {float(count):.3g} harmonics, more than the {_MAX_HARMONICS} "
                 "allowed; shorten the road or raise min_wavelength"
             )
         delta_n = 1.0 / length
@@ -618,7 +610,36 @@ class RandomRoad:
             periods = self.length / self.step
             if abs(periods - round(periods)) <= 1e-9 * periods:
                 return x, self._profile_by_fft(round(periods))
+            return x, self._profile_by_czt(count)
         return self.harmonics.profile(x)
+
+    def _profile_by_czt(self, count: int, block: int = 1 << 14) -> np.ndarray:
+        """Heights at ``x_k = k step``, ``k = 0 ... count - 1``, by chirp z-transforms.
+
+        With ``w = exp(j 2 pi step / length)`` the sum is ``Re sum_i c_i w^(i k)``: a z-transform
+        on an arc of the unit circle, which Bluestein's algorithm computes by FFTs in
+        ``O((N + harmonics) log)`` whatever the ratio ``length / step`` (the FFT of
+        :meth:`_profile_by_fft` needs it to be an integer). Samples go in blocks of ``block``
+        with the phase ``i k0 step / length`` of each block's start reduced to whole turns
+        first, so that round-off does not grow with the distance.
+        """
+        import scipy.signal
+
+        index = np.rint(self.wavenumbers * self.length).astype(int)
+        first = index[0]
+        coefficients = np.zeros(index[-1] - first + 1, dtype=complex)
+        np.add.at(coefficients, index - first, self.amplitudes * np.exp(1j * self.phases))
+        ratio = self.step / self.length
+        block = min(block, count)
+        transform = scipy.signal.CZT(coefficients.size, m=block, w=np.exp(2j * np.pi * ratio))
+        m, j = np.arange(coefficients.size), np.arange(block)
+        heights = np.empty(count)
+        for k0 in range(0, count, block):
+            start = np.exp(2j * np.pi * np.mod(m * k0 * ratio, 1.0))
+            part = transform(coefficients * start)
+            part *= np.exp(2j * np.pi * np.mod(first * (k0 + j) * ratio, 1.0))
+            heights[k0 : k0 + block] = part.real[: count - k0]
+        return heights
 
     def _profile_by_fft(self, samples: int) -> np.ndarray:
         """Heights at ``x_k = k length / samples``, ``k = 0 ... samples``, by one inverse FFT.
@@ -639,11 +660,11 @@ class RandomRoad:
         ``h(velocity (t - delay))`` with this road's own ``velocity`` unless one is given (m/s);
         ``delay`` (s) shifts the tyre back in time, e.g. ``wheelbase / velocity`` for the rear.
         """
-        return self.harmonics.at_time(t, _velocity(velocity, self.velocity), delay)
+        return self.harmonics.at_time(t, check.velocity(velocity, self.velocity), delay)
 
     def rate_at_time(self, t, velocity: float | None = None, delay: float = 0.0):
         """Vertical road velocity (m/s) under the tyre at times ``t`` (s)."""
-        return self.harmonics.rate_at_time(t, _velocity(velocity, self.velocity), delay)
+        return self.harmonics.rate_at_time(t, check.velocity(velocity, self.velocity), delay)
 
     def wheel_inputs(self, t, velocity: float | None = None, wheelbase: float | None = None):
         """Road heights ``(q1, q2)`` (m) under the front and rear tyre at times ``t`` (s).
@@ -651,15 +672,15 @@ class RandomRoad:
         Call as ``road.wheel_inputs(t, wheelbase=car.a + car.b)``; ``velocity`` (m/s) defaults to
         the road's own. The rear input is the front one delayed by ``wheelbase / velocity``.
         """
-        return self.harmonics.wheel_inputs(t, _velocity(velocity, self.velocity), wheelbase)
+        return self.harmonics.wheel_inputs(t, check.velocity(velocity, self.velocity), wheelbase)
 
     def wheel_rates(self, t, velocity: float | None = None, wheelbase: float | None = None):
         """Vertical road velocities ``(q1', q2')`` (m/s) under the front and rear tyre."""
-        return self.harmonics.wheel_rates(t, _velocity(velocity, self.velocity), wheelbase)
+        return self.harmonics.wheel_rates(t, check.velocity(velocity, self.velocity), wheelbase)
 
     def temporal_frequencies(self, velocity: float | None = None) -> np.ndarray:
         """Frequencies ``n_i v`` (Hz) of the harmonics at ``velocity`` (default: the road's)."""
-        return self.harmonics.temporal_frequencies(_velocity(velocity, self.velocity))
+        return self.harmonics.temporal_frequencies(check.velocity(velocity, self.velocity))
 
     def complex_amplitudes(self) -> tuple[np.ndarray, np.ndarray]:
         """Wavenumbers (cycles/m) and complex amplitudes ``A_i exp(j phi_i)`` (m)."""
@@ -735,13 +756,13 @@ class BumpRoad:
             How long after the front tyre this tyre reaches a point, s (the rear tyre:
             ``wheelbase / velocity``).
         """
-        v = _velocity(velocity)
+        v = check.velocity(velocity)
         lag = check.as_real("delay", delay)
         return self.height(v * (check.finite_array("t", t) - lag))
 
     def rate_at_time(self, t, velocity: float | None = None, delay: float = 0.0):
         """Vertical road velocity under a tyre (m/s): ``velocity * h'(velocity (t - delay))``."""
-        v = _velocity(velocity)
+        v = check.velocity(velocity)
         lag = check.as_real("delay", delay)
         return v * self.slope(v * (check.finite_array("t", t) - lag))
 
@@ -751,13 +772,13 @@ class BumpRoad:
         The rear tyre follows at ``wheelbase / velocity`` seconds (wheelbase in m, velocity in
         m/s): ``q2(t) = q1(t - wheelbase / velocity)``.
         """
-        v = _velocity(velocity)
+        v = check.velocity(velocity)
         delay = _wheelbase(wheelbase) / v
         return self.at_time(t, v), self.at_time(t, v, delay)
 
     def wheel_rates(self, t, velocity: float | None = None, wheelbase: float | None = None):
         """Vertical road velocities ``(q1', q2')`` (m/s) under the front and rear tyre."""
-        v = _velocity(velocity)
+        v = check.velocity(velocity)
         delay = _wheelbase(wheelbase) / v
         return self.rate_at_time(t, v), self.rate_at_time(t, v, delay)
 

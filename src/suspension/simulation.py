@@ -436,11 +436,7 @@ def simulate(
         ``tire_force_front``, ``tire_force_rear``; for a QuarterCar: ``body_displacement``,
         ``body_acceleration``, ``travel``, ``tire_force``), plus the weighted ones.
     """
-    if velocity is None:
-        velocity = getattr(road, "velocity", None)
-        if velocity is None:
-            raise ValueError("velocity (m/s, > 0) is needed for a road without its own velocity")
-    velocity = check.positive("velocity", velocity, "m/s")
+    velocity = check.velocity(velocity, getattr(road, "velocity", None))
     duration = check.positive("duration", duration, "s")
     dt = check.positive("dt", dt, "s")
     if dt > duration:

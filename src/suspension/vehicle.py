@@ -360,7 +360,8 @@ class LinearModel:
             Excitation frequencies seen by the car, Hz (a road wavenumber ``n`` in cycles/m
             gives ``f = n velocity``).
         velocity : float or None, keyword-only
-            Forward speed, m/s (> 0). ``None`` or ``inf`` means no delay, as does
+            Forward speed, m/s (a road vehicle's, :data:`~suspension._validation.VELOCITY_RANGE`).
+            ``None`` or ``inf`` means no delay, as does
             ``wheelbase_delay=False``; a car with one road input has no delay anyway.
         output : str, keyword-only
             One of :attr:`outputs`.
@@ -381,7 +382,7 @@ class LinearModel:
         if velocity is None or _is_infinite_speed(velocity) or not wheelbase_delay:
             delays = np.zeros(offsets.shape)
         else:
-            delays = offsets / check.positive("velocity", velocity, "m/s")
+            delays = offsets / check.velocity(velocity)
         total = H[:, 0].copy() if delays[0] == 0.0 else H[:, 0] * _phasor(frequencies, delays[0])
         for i in range(1, offsets.size):
             total += H[:, i] * _phasor(frequencies.ravel(), delays[i])
