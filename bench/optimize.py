@@ -80,7 +80,7 @@ TARGET_UNITS = 10.0
 
 
 def solve_ivp_objectives(car: HalfCar, road: RandomRoad, design) -> np.ndarray:
-    """RMS objectives of one design by solve_ivp RK45 over 10 s from rest, road evaluated at each t."""
+    """RMS objectives of one design by solve_ivp RK45, 10 s from rest, road evaluated at each t."""
     k3, k4, c1, c2 = design
     system = car.replace(k3=k3, k4=k4, c1=c1, c2=c2).state_space()
     A, B = system.A, system.B
@@ -91,8 +91,15 @@ def solve_ivp_objectives(car: HalfCar, road: RandomRoad, design) -> np.ndarray:
         return A @ x + B @ np.array([q1, q2])
 
     t_eval = DT * np.arange(int(round(DURATION / DT)) + 1)
-    solution = scipy.integrate.solve_ivp(rhs, (0.0, DURATION), np.zeros(A.shape[0]),
-                                         method="RK45", t_eval=t_eval, rtol=RTOL, atol=ATOL)
+    solution = scipy.integrate.solve_ivp(
+        rhs,
+        (0.0, DURATION),
+        np.zeros(A.shape[0]),
+        method="RK45",
+        t_eval=t_eval,
+        rtol=RTOL,
+        atol=ATOL,
+    )
     if not solution.success:
         raise RuntimeError(solution.message)
     q = np.column_stack(road.wheel_inputs(t_eval, VELOCITY, wheelbase))
@@ -151,16 +158,24 @@ def _file_cost_run(count: int, source: Path) -> dict:
     with tempfile.TemporaryDirectory() as folder:
         completed = subprocess.run(
             [sys.executable, "-c", FILE_COST_DRIVER, str(count), str(Path(folder) / "run.txt")],
-            check=True, env=environment, capture_output=True, text=True)
+            check=True,
+            env=environment,
+            capture_output=True,
+            text=True,
+        )
     return json.loads(completed.stdout.splitlines()[-1])
 
 
 def file_cost(generations: list[int], sources: dict[str, Path]) -> int:
     """Per-generation cost of the results files, for each source folder and run length."""
-    print("suspension optimize --pop-size 100 --generations N --seed 0 (frequency method); "
-          "time spent writing the results files after each generation")
-    header = (f"{'code':8s} {'N':>5s} {'run (s)':>9s} {'files (s)':>10s} {'per generation':>15s} "
-              f"{'median, last 50':>16s}")
+    print(
+        "suspension optimize --pop-size 100 --generations N --seed 0 (frequency method); "
+        "time spent writing the results files after each generation"
+    )
+    header = (
+        f"{'code':8s} {'N':>5s} {'run (s)':>9s} {'files (s)':>10s} {'per generation':>15s} "
+        f"{'median, last 50':>16s}"
+    )
     print(header)
     print("-" * len(header))
     last = {}
@@ -169,28 +184,45 @@ def file_cost(generations: list[int], sources: dict[str, Path]) -> int:
             run = _file_cost_run(count, source)
             seconds = np.array(run["files"])
             last[label, count] = float(np.median(seconds[-50:]))
-            print(f"{label:8s} {count:5d} {run['total']:9.2f} {seconds.sum():10.2f} "
-                  f"{1e3 * seconds.mean():12.2f} ms {1e3 * last[label, count]:13.2f} ms")
+            print(
+                f"{label:8s} {count:5d} {run['total']:9.2f} {seconds.sum():10.2f} "
+                f"{1e3 * seconds.mean():12.2f} ms {1e3 * last[label, count]:13.2f} ms"
+            )
     print()
     for label in sources:
         ratio = last[label, generations[-1]] / last[label, generations[0]]
-        print(f"{label}: per-generation file cost at the end of a {generations[-1]}-generation "
-              f"run / of a {generations[0]}-generation run (medians of the last 50): {ratio:.2f}")
+        print(
+            f"{label}: per-generation file cost at the end of a {generations[-1]}-generation "
+            f"run / of a {generations[0]}-generation run (medians of the last 50): {ratio:.2f}"
+        )
     return 0
 
 
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--file-cost", action="store_true",
-                        help="measure the results files' cost per generation instead")
-    parser.add_argument("--generations", default="100,400,800",
-                        help="--file-cost: comma-separated run lengths")
-    parser.add_argument("--source", type=Path, default=None,
-                        help="--file-cost: another checkout's src folder, measured beside this one")
-    parser.add_argument("--repeats", type=int, default=3,
-                        help="single solve_ivp evaluations timed (best taken)")
-    parser.add_argument("--budget", type=float, default=120.0,
-                        help="seconds after which the exact-method run is cut and extrapolated")
+    parser.add_argument(
+        "--file-cost",
+        action="store_true",
+        help="measure the results files' cost per generation instead",
+    )
+    parser.add_argument(
+        "--generations", default="100,400,800", help="--file-cost: comma-separated run lengths"
+    )
+    parser.add_argument(
+        "--source",
+        type=Path,
+        default=None,
+        help="--file-cost: another checkout's src folder, measured beside this one",
+    )
+    parser.add_argument(
+        "--repeats", type=int, default=3, help="single solve_ivp evaluations timed (best taken)"
+    )
+    parser.add_argument(
+        "--budget",
+        type=float,
+        default=120.0,
+        help="seconds after which the exact-method run is cut and extrapolated",
+    )
     args = parser.parse_args(argv)
     if args.repeats < 1:
         parser.error("--repeats must be at least 1")
@@ -206,8 +238,9 @@ def main(argv=None) -> int:
 
     unit, unit_objectives = time_unit(car, road, car.design, args.repeats)
     frequency = SuspensionProblem(car=car, road=road, velocity=VELOCITY)
-    exact = SuspensionProblem(car=car, road=road, velocity=VELOCITY, method="exact",
-                              duration=DURATION, dt=DT)
+    exact = SuspensionProblem(
+        car=car, road=road, velocity=VELOCITY, method="exact", duration=DURATION, dt=DT
+    )
     time_f, result_f = timed_run(frequency, None)
     time_e, result_e = timed_run(exact, args.budget)
     generations_e = len(result_e.history)
@@ -215,55 +248,77 @@ def main(argv=None) -> int:
     time_e_full = time_e * full / result_e.n_evaluations if cut else time_e
 
     # Accuracy of the exact method at this dt, in this run: the unit design by both.
-    exact_objectives = objective_matrix(car.design[None], car, road, VELOCITY, method="exact",
-                                        duration=DURATION, dt=DT)[0]
+    exact_objectives = objective_matrix(
+        car.design[None], car, road, VELOCITY, method="exact", duration=DURATION, dt=DT
+    )[0]
     exact_error = np.max(np.abs(exact_objectives / unit_objectives - 1.0))
 
-    print(f"NSGA-II, population {POP_SIZE}, {GENERATIONS} generations, seed {SEED}; 4 variables "
-          f"(k3, k4, c1, c2), 3 objectives ({', '.join(PAPER_OBJECTIVES)})")
+    print(
+        f"NSGA-II, population {POP_SIZE}, {GENERATIONS} generations, seed {SEED}; 4 variables "
+        f"(k3, k4, c1, c2), 3 objectives ({', '.join(PAPER_OBJECTIVES)})"
+    )
     print(f"default HalfCar, ISO 8608 class C road (seed 0) at {VELOCITY:g} m/s")
-    print(f"unit: one solve_ivp RK45 evaluation of one design (rtol {RTOL:g}, atol {ATOL:g}, "
-          f"{DURATION:g} s, road at each t, output every {DT * 1e3:g} ms), best of {args.repeats}: "
-          f"{unit:.3f} s")
+    print(
+        f"unit: one solve_ivp RK45 evaluation of one design (rtol {RTOL:g}, atol {ATOL:g}, "
+        f"{DURATION:g} s, road at each t, output every {DT * 1e3:g} ms), best of {args.repeats}: "
+        f"{unit:.3f} s"
+    )
     print()
-    header = (f"{'run':44s} {'time (s)':>9s} {'in units':>9s} {'evaluations':>12s} "
-              f"{'per evaluation':>15s}")
+    header = (
+        f"{'run':44s} {'time (s)':>9s} {'in units':>9s} {'evaluations':>12s} "
+        f"{'per evaluation':>15s}"
+    )
     print(header)
     print("-" * len(header))
     rows = [
         ("one design, solve_ivp RK45 (the unit)", unit, 1),
         ("NSGA-II, frequency method", time_f, result_f.n_evaluations),
-        (f"NSGA-II, exact method, dt {DT * 1e3:g} ms" + (" (extrapolated)" if cut else ""),
-         time_e_full, full if cut else result_e.n_evaluations),
+        (
+            f"NSGA-II, exact method, dt {DT * 1e3:g} ms" + (" (extrapolated)" if cut else ""),
+            time_e_full,
+            full if cut else result_e.n_evaluations,
+        ),
     ]
     for name, seconds, evaluations in rows:
-        print(f"{name:44s} {seconds:9.3f} {seconds / unit:9.2f} {evaluations:12d} "
-              f"{seconds / evaluations * 1e3:12.4f} ms")
+        print(
+            f"{name:44s} {seconds:9.3f} {seconds / unit:9.2f} {evaluations:12d} "
+            f"{seconds / evaluations * 1e3:12.4f} ms"
+        )
     print()
     if cut:
-        print(f"The exact-method run was stopped after {generations_e} of {GENERATIONS} "
-              f"generations ({result_e.n_evaluations} evaluations, {time_e:.1f} s, over the "
-              f"--budget of {args.budget:g} s); its full time is extrapolated per evaluation.")
-    print(f"Exact method at dt = {DT * 1e3:g} ms: the default design's objectives differ from "
-          f"the solve_ivp unit's by at most {exact_error:.1e} (relative); the error of the "
-          f"first-order hold falls as dt^2.")
-    print(f"Speed-up of the frequency method over solve_ivp per design evaluation: "
-          f"{unit / (time_f / result_f.n_evaluations):.0f}x; over the exact method: "
-          f"{time_e_full / time_f:.1f}x.")
+        print(
+            f"The exact-method run was stopped after {generations_e} of {GENERATIONS} "
+            f"generations ({result_e.n_evaluations} evaluations, {time_e:.1f} s, over the "
+            f"--budget of {args.budget:g} s); its full time is extrapolated per evaluation."
+        )
+    print(
+        f"Exact method at dt = {DT * 1e3:g} ms: the default design's objectives differ from "
+        f"the solve_ivp unit's by at most {exact_error:.1e} (relative); the error of the "
+        f"first-order hold falls as dt^2."
+    )
+    print(
+        f"Speed-up of the frequency method over solve_ivp per design evaluation: "
+        f"{unit / (time_f / result_f.n_evaluations):.0f}x; over the exact method: "
+        f"{time_e_full / time_f:.1f}x."
+    )
     # The two runs optimize slightly different objectives (steady state vs a 10 s window from
     # rest); compare their final fronts on the frequency method's objectives.
     f0 = frequency.evaluate(car.design[None])[0]
     reference = 2.0 * f0
     hv_f = hypervolume(result_f.F, reference) / np.prod(f0)
     hv_e = hypervolume(frequency.evaluate(result_e.X), reference) / np.prod(f0)
-    print(f"Hypervolume of the final fronts, both measured by the frequency method, objectives "
-          f"divided by the default car's, reference point (2, 2, 2): frequency run {hv_f:.4f}, "
-          f"exact run {hv_e:.4f}" + (f" (after {generations_e} generations)" if cut else ""))
+    print(
+        f"Hypervolume of the final fronts, both measured by the frequency method, objectives "
+        f"divided by the default car's, reference point (2, 2, 2): frequency run {hv_f:.4f}, "
+        f"exact run {hv_e:.4f}" + (f" (after {generations_e} generations)" if cut else "")
+    )
     units = time_f / unit
     ok = units < TARGET_UNITS
     print()
-    print(f"target: the paper-scale optimization by the frequency method costs < "
-          f"{TARGET_UNITS:g} single solve_ivp evaluations: {units:.2f}  {'PASS' if ok else 'FAIL'}")
+    print(
+        f"target: the paper-scale optimization by the frequency method costs < "
+        f"{TARGET_UNITS:g} single solve_ivp evaluations: {units:.2f}  {'PASS' if ok else 'FAIL'}"
+    )
     return 0 if ok else 1
 
 

@@ -48,8 +48,17 @@ def test_optimize_writes_both_files_in_the_paper_format(tmp_path, capsys):
 
 def test_same_seed_same_fronts_and_another_seed_differs(tmp_path):
     for name, seed in (("a", "5"), ("b", "5"), ("c", "6")):
-        cli.main(["optimize", *SMALL[:-3], "--seed", seed, "--no-progress",
-                  "--output", str(tmp_path / f"{name}.txt")])
+        cli.main(
+            [
+                "optimize",
+                *SMALL[:-3],
+                "--seed",
+                seed,
+                "--no-progress",
+                "--output",
+                str(tmp_path / f"{name}.txt"),
+            ]
+        )
     a, b, c = (tmp_path / f"{name}.txt" for name in "abc")
     assert a.read_text() == b.read_text()
     assert a.read_text() != c.read_text()
@@ -84,8 +93,9 @@ def test_sigint_from_outside_then_resume(tmp_path):
     whole, part = tmp_path / "whole.txt", tmp_path / "part.txt"
     command = [sys.executable, "-m", "suspension", "optimize", *arguments]
     subprocess.run([*command, "--output", str(whole)], check=True, capture_output=True)
-    process = subprocess.Popen([*command, "--output", str(part)], stdout=subprocess.PIPE,
-                               stderr=subprocess.PIPE)
+    process = subprocess.Popen(
+        [*command, "--output", str(part)], stdout=subprocess.PIPE, stderr=subprocess.PIPE
+    )
     deadline = time.monotonic() + 60
     while not (tmp_path / "part.json").exists() and time.monotonic() < deadline:
         time.sleep(0.02)
@@ -100,8 +110,18 @@ def test_resume_with_other_settings_is_refused(tmp_path, capsys):
     output = tmp_path / "run.txt"
     cli.main(["optimize", *SMALL, "--output", str(output)])
     with pytest.raises(SystemExit) as exit_info:
-        cli.main(["optimize", *SMALL[:-1], "--seed", "9", "--no-progress", "--output",
-                  str(output), "--resume"])
+        cli.main(
+            [
+                "optimize",
+                *SMALL[:-1],
+                "--seed",
+                "9",
+                "--no-progress",
+                "--output",
+                str(output),
+                "--resume",
+            ]
+        )
     assert exit_info.value.code == 2
     assert "settings differ" in capsys.readouterr().err
 
@@ -148,8 +168,9 @@ def test_bad_arguments_give_one_message_and_status_2(arguments, message, capsys)
 
 def test_help_of_every_command():
     for command in ([], ["optimize"], ["evaluate"], ["road"]):
-        process = subprocess.run([sys.executable, "-m", "suspension", *command, "--help"],
-                                 capture_output=True, text=True)
+        process = subprocess.run(
+            [sys.executable, "-m", "suspension", *command, "--help"], capture_output=True, text=True
+        )
         assert process.returncode == 0 and "usage: suspension" in process.stdout
 
 
@@ -165,13 +186,15 @@ TINY = ["--pop-size", "12", "--generations", "3", "--seed", "1", "--no-progress"
 
 
 def python_cli(*arguments, **options):
-    return subprocess.run([sys.executable, "-m", "suspension", *arguments], capture_output=True,
-                          text=True, **options)
+    return subprocess.run(
+        [sys.executable, "-m", "suspension", *arguments], capture_output=True, text=True, **options
+    )
 
 
 def python_cli_script(script, *arguments, **options):
-    return subprocess.run([sys.executable, "-c", script, *arguments], capture_output=True,
-                          text=True, **options)
+    return subprocess.run(
+        [sys.executable, "-c", script, *arguments], capture_output=True, text=True, **options
+    )
 
 
 def test_an_infeasible_result_is_marked_everywhere_with_its_own_exit_status(tmp_path):
@@ -183,8 +206,9 @@ def test_an_infeasible_result_is_marked_everywhere_with_its_own_exit_status(tmp_
     assert "misses it by" in last
     fronts, _, _ = results.read_text(output)
     assert np.all(fronts[-1].violation > 0)
-    markers = [line for line in output.read_text().splitlines()
-               if line.startswith(results.INFEASIBLE)]
+    markers = [
+        line for line in output.read_text().splitlines() if line.startswith(results.INFEASIBLE)
+    ]
     assert len(markers) == sum(len(front.F) for front in fronts)
     record = results.read_json(tmp_path / "r.json")
     assert all(np.all(g.violation > 0) for g in record["generations"])
@@ -196,10 +220,12 @@ def test_a_feasible_constrained_result_says_so_and_exits_0(tmp_path, capsys):
     output = tmp_path / "r.txt"
     assert cli.main(["optimize", *TINY, "--travel-limit", "0.5", "--output", str(output)]) == 0
     assert "all within --travel-limit 0.5 m" in capsys.readouterr().out
-    assert not [line for line in output.read_text().splitlines()
-                if line.startswith(results.INFEASIBLE)]
-    assert all(np.all(g.violation == 0) for g in results.read_json(tmp_path / "r.json")
-               ["generations"])
+    assert not [
+        line for line in output.read_text().splitlines() if line.startswith(results.INFEASIBLE)
+    ]
+    assert all(
+        np.all(g.violation == 0) for g in results.read_json(tmp_path / "r.json")["generations"]
+    )
 
 
 def test_a_symlinked_output_writes_its_target(tmp_path):
@@ -215,8 +241,9 @@ def test_a_symlinked_output_writes_its_target(tmp_path):
 
 
 @pytest.mark.parametrize("kind", ["fifo", "device", "folder"])
-def test_non_regular_outputs_are_refused_before_any_work(tmp_path, kind, monkeypatch, capsys,
-                                                         request):
+def test_non_regular_outputs_are_refused_before_any_work(
+    tmp_path, kind, monkeypatch, capsys, request
+):
     if kind == "fifo":
         target = tmp_path / "pipe.txt"
         os.mkfifo(target)
@@ -254,10 +281,23 @@ def test_result_files_follow_the_umask(tmp_path):
     for umask in (0o022, 0o002):
         for path in tmp_path.iterdir():
             path.unlink()
-        python_cli("optimize", *TINY, "--output", str(output), check=True,
-                   preexec_fn=lambda umask=umask: os.umask(umask))
-        python_cli("road", "--plot", str(tmp_path / "r.png"), "--data", str(tmp_path / "r.csv"),
-                   check=True, preexec_fn=lambda umask=umask: os.umask(umask))
+        python_cli(
+            "optimize",
+            *TINY,
+            "--output",
+            str(output),
+            check=True,
+            preexec_fn=lambda umask=umask: os.umask(umask),
+        )
+        python_cli(
+            "road",
+            "--plot",
+            str(tmp_path / "r.png"),
+            "--data",
+            str(tmp_path / "r.csv"),
+            check=True,
+            preexec_fn=lambda umask=umask: os.umask(umask),
+        )
         for name in ("r.txt", "r.json", "r.checkpoint.json", "r.png", "r.csv"):
             assert stat.S_IMODE((tmp_path / name).stat().st_mode) == 0o666 & ~umask, name
 
@@ -269,16 +309,31 @@ def test_a_second_run_does_not_overwrite_the_first(tmp_path, capsys):
     capsys.readouterr()
     for arguments, message in [
         (TINY, "already holds this run, complete"),
-        (["--seed", "9", *TINY[:4], "--no-progress"], "holds a different run (settings that "
-                                                       "differ: seed)"),
+        (
+            ["--seed", "9", *TINY[:4], "--no-progress"],
+            "holds a different run (settings that differ: seed)",
+        ),
     ]:
         with pytest.raises(SystemExit) as exit_info:
             cli.main(["optimize", *arguments, "--output", str(output)])
         assert exit_info.value.code == 2
         assert message in capsys.readouterr().err
         assert (output.read_bytes(), (tmp_path / "r.json").read_bytes()) == first
-    assert cli.main(["optimize", *TINY[:4], "--seed", "9", "--no-progress", "--output",
-                     str(output), "--force"]) == 0
+    assert (
+        cli.main(
+            [
+                "optimize",
+                *TINY[:4],
+                "--seed",
+                "9",
+                "--no-progress",
+                "--output",
+                str(output),
+                "--force",
+            ]
+        )
+        == 0
+    )
     assert output.read_bytes() != first[0]
 
 
@@ -304,17 +359,41 @@ def test_an_interrupted_run_is_not_restarted_without_resume(tmp_path, monkeypatc
 
 def test_a_concurrent_run_on_the_same_output_fails_at_once(tmp_path):
     output = tmp_path / "r.txt"
-    first = subprocess.Popen([sys.executable, "-m", "suspension", "optimize", "--pop-size", "40",
-                              "--generations", "100000", "--no-progress", "--output", str(output)],
-                             stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    first = subprocess.Popen(
+        [
+            sys.executable,
+            "-m",
+            "suspension",
+            "optimize",
+            "--pop-size",
+            "40",
+            "--generations",
+            "100000",
+            "--no-progress",
+            "--output",
+            str(output),
+        ],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+    )
     try:
         deadline = time.monotonic() + 60
         while not results.checkpoint_path(tmp_path / "r.json").exists():
             assert time.monotonic() < deadline and first.poll() is None
             time.sleep(0.05)
         start = time.monotonic()
-        second = python_cli("optimize", "--pop-size", "40", "--generations", "100000",
-                            "--no-progress", "--output", str(output), "--force", timeout=60)
+        second = python_cli(
+            "optimize",
+            "--pop-size",
+            "40",
+            "--generations",
+            "100000",
+            "--no-progress",
+            "--output",
+            str(output),
+            "--force",
+            timeout=60,
+        )
         assert time.monotonic() - start < 30
         assert second.returncode == 2
         assert f"another run is writing these files: process {first.pid}" in second.stderr
@@ -332,9 +411,11 @@ def test_sigkill_then_resume_equals_uninterrupted(tmp_path):
     arguments = ["--pop-size", "40", "--generations", "40", "--seed", "4", "--no-progress"]
     whole, part = tmp_path / "whole.txt", tmp_path / "part.txt"
     python_cli("optimize", *arguments, "--output", str(whole), check=True)
-    process = subprocess.Popen([sys.executable, "-m", "suspension", "optimize", *arguments,
-                                "--output", str(part)], stdout=subprocess.PIPE,
-                               stderr=subprocess.PIPE)
+    process = subprocess.Popen(
+        [sys.executable, "-m", "suspension", "optimize", *arguments, "--output", str(part)],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+    )
     checkpoint = results.checkpoint_path(tmp_path / "part.json")
     deadline = time.monotonic() + 60
     while not checkpoint.exists() and time.monotonic() < deadline:
@@ -353,8 +434,10 @@ def test_sigkill_then_resume_equals_uninterrupted(tmp_path):
     ("arguments", "message"),
     [
         (["optimize", "--output", "r.txt", "--json", "{dir}/r.txt"], "--json must end with .json"),
-        (["optimize", "--output", "r.txt", "--json", "link.json"],
-         "--output and --json are the same file"),
+        (
+            ["optimize", "--output", "r.txt", "--json", "link.json"],
+            "--output and --json are the same file",
+        ),
         (["optimize", "--output", "r.checkpoint.json"], "not ending with .json"),
         (["optimize", "--output", "plain/r.txt"], "is not a folder"),
         (["road", "--plot", "x.png", "--data", "x.png"], "--plot and --data are the same file"),
@@ -363,8 +446,9 @@ def test_sigkill_then_resume_equals_uninterrupted(tmp_path):
         (["road", "--plot", "plain/r.png"], "is not a folder"),
     ],
 )
-def test_output_paths_are_checked_before_any_work(tmp_path, arguments, message, monkeypatch,
-                                                  capsys):
+def test_output_paths_are_checked_before_any_work(
+    tmp_path, arguments, message, monkeypatch, capsys
+):
     monkeypatch.chdir(tmp_path)
     (tmp_path / "plain").write_text("a file, not a folder")
     (tmp_path / "r.txt").write_text("precious")
@@ -386,8 +470,17 @@ def test_output_paths_are_checked_before_any_work(tmp_path, arguments, message, 
 
 @pytest.mark.parametrize(
     "damage",
-    ["null\n", "[1, 2]\n", '{"format_version": 1}\n', "not json at all\n", "",
-     "rng_state", "checkpoint_null", "checkpoint_gone", "text_gone"],
+    [
+        "null\n",
+        "[1, 2]\n",
+        '{"format_version": 1}\n',
+        "not json at all\n",
+        "",
+        "rng_state",
+        "checkpoint_null",
+        "checkpoint_gone",
+        "text_gone",
+    ],
 )
 def test_resume_from_damaged_files_gives_one_line_and_status_2(tmp_path, damage, monkeypatch):
     output = tmp_path / "r.txt"
@@ -435,11 +528,21 @@ def test_the_memory_estimate_is_linear_in_the_population():
 
 def _peak_bytes(tmp_path, name, *arguments):
     """Peak resident memory (VmHWM) of one ``suspension optimize`` run in its own process."""
-    script = ("import sys; from suspension import cli; cli.main(sys.argv[1:]); "
-              "print([l.split()[1] for l in open('/proc/self/status') if l.startswith('VmHWM')]"
-              "[0])")
-    process = python_cli_script(script, "optimize", "--no-progress", "--generations", "1",
-                                "--output", str(tmp_path / f"{name}.txt"), *arguments)
+    script = (
+        "import sys; from suspension import cli; cli.main(sys.argv[1:]); "
+        "print([l.split()[1] for l in open('/proc/self/status') if l.startswith('VmHWM')]"
+        "[0])"
+    )
+    process = python_cli_script(
+        script,
+        "optimize",
+        "--no-progress",
+        "--generations",
+        "1",
+        "--output",
+        str(tmp_path / f"{name}.txt"),
+        *arguments,
+    )
     assert process.returncode == 0, process.stderr
     return 1024.0 * float(process.stdout.split()[-1])
 
@@ -463,12 +566,16 @@ def test_the_memory_estimate_follows_a_measured_run(tmp_path):
         (["evaluate", "--ms", "1e300"], "--ms must be between 1 and 100000 kg, got 1e+300"),
         (["optimize", "--ms", "1e300"], "--ms must be between 1 and 100000 kg"),
         (["evaluate", "--road-seed", "-1"], "--road-seed must be an integer >= 0, got -1"),
-        (["evaluate", "--method", "exact", "--duration", "1e12"],
-         "--duration 1e+12 s at --dt 0.005 s is 2e+14 time steps"),
-        (["optimize", "--pop-size", "100000000", "--generations", "1"],
-         "--pop-size 100000000 for --generations 1 (memory linear in the population: 3000 bytes "
-         "a design for the generation being made, 176 for each generation kept): about 318 GB "
-         "of memory, above the limit of 2 GB"),
+        (
+            ["evaluate", "--method", "exact", "--duration", "1e12"],
+            "--duration 1e+12 s at --dt 0.005 s is 2e+14 time steps",
+        ),
+        (
+            ["optimize", "--pop-size", "100000000", "--generations", "1"],
+            "--pop-size 100000000 for --generations 1 (memory linear in the population: 3000 bytes "
+            "a design for the generation being made, 176 for each generation kept): about 318 GB "
+            "of memory, above the limit of 2 GB",
+        ),
         (["optimize", "--method", "exact", "--duration", "1e5"], "above the limit of 2 GB"),
         (["road", "--length", "1e6", "--step", "0.01"], "above the limit of 2,000,000"),
         (["optimize", "--seed", "-3"], "--seed must be an integer >= 0"),
@@ -488,13 +595,15 @@ def test_issue_11_user_errors_name_the_option(arguments, message, capsys, tmp_pa
 
 
 @pytest.mark.parametrize("command", ["evaluate", "optimize"])
-def test_a_design_far_too_stiff_for_rk45_is_refused_at_once(command, capsys, tmp_path,
-                                                           monkeypatch):
+def test_a_design_far_too_stiff_for_rk45_is_refused_at_once(command, capsys, tmp_path, monkeypatch):
     """``evaluate --method rk45 --k3 1e12`` ran for 9 minutes: the stability limit of the
     explicit method alone needs more steps than its bound, so it is refused before it starts."""
     monkeypatch.chdir(tmp_path)
-    arguments = (["evaluate", "--k3", "1e12"] if command == "evaluate"
-                 else ["optimize", "--k1", "1e9", "--m1", "0.1", "--no-progress"])
+    arguments = (
+        ["evaluate", "--k3", "1e12"]
+        if command == "evaluate"
+        else ["optimize", "--k1", "1e9", "--m1", "0.1", "--no-progress"]
+    )
     start = time.monotonic()
     with pytest.raises(SystemExit) as exit_info:
         cli.main([*arguments, "--method", "rk45", "--duration", "10"])
@@ -531,8 +640,21 @@ def test_optimize_the_seated_car_with_its_seat(tmp_path):
 
     output = tmp_path / "seat.txt"
     objectives = "seat_acceleration_wk,travel_front,travel_rear"
-    assert cli.main(["optimize", *SMALL, "--car", "seated", "--objectives", objectives,
-                     "--output", str(output)]) == 0
+    assert (
+        cli.main(
+            [
+                "optimize",
+                *SMALL,
+                "--car",
+                "seated",
+                "--objectives",
+                objectives,
+                "--output",
+                str(output),
+            ]
+        )
+        == 0
+    )
     fronts, names, variables = results.read_text(output)
     assert names == objectives.split(",")
     assert variables == ["k3", "k4", "c1", "c2", "k_seat", "c_seat"]
@@ -549,8 +671,9 @@ def test_evaluate_judges_comfort_at_the_seat(capsys):
     from suspension import RandomRoad, SeatedHalfCar, rms_response
     from suspension.comfort import WK
 
-    seat = rms_response(SeatedHalfCar(), RandomRoad(), 20.0,
-                        weighting={"w": ("seat_acceleration", WK)})["w"]
+    seat = rms_response(
+        SeatedHalfCar(), RandomRoad(), 20.0, weighting={"w": ("seat_acceleration", WK)}
+    )["w"]
     assert f"a_w = {seat:.3f} m/s^2" in out
 
 
@@ -559,7 +682,15 @@ def test_an_unknown_car_or_a_seat_objective_on_the_half_car_exits_2(tmp_path, ca
         cli.main(["evaluate", "--car", "bus"])
     assert stop.value.code == 2
     with pytest.raises(SystemExit) as stop:
-        cli.main(["optimize", *SMALL, "--objectives", "seat_acceleration_wk",
-                  "--output", str(tmp_path / "x.txt")])
+        cli.main(
+            [
+                "optimize",
+                *SMALL,
+                "--objectives",
+                "seat_acceleration_wk",
+                "--output",
+                str(tmp_path / "x.txt"),
+            ]
+        )
     assert stop.value.code == 2
     assert "objectives must be chosen from" in capsys.readouterr().err

@@ -9,6 +9,7 @@ import subprocess
 import sys
 import textwrap
 import time
+from pathlib import Path
 
 import pytest
 
@@ -99,8 +100,9 @@ STUCK_WRITER = textwrap.dedent("""
 
 def test_the_temporary_file_of_a_killed_process_is_removed_by_the_next_write(tmp_path):
     target = tmp_path / "r.json"
-    process = subprocess.Popen([sys.executable, "-c", STUCK_WRITER, str(target)],
-                               stdout=subprocess.PIPE, text=True)
+    process = subprocess.Popen(
+        [sys.executable, "-c", STUCK_WRITER, str(target)], stdout=subprocess.PIPE, text=True
+    )
     assert process.stdout.readline().strip() == "temporary written"
     stale = tmp_path / f".r.json.{process.pid}.tmp"
     assert stale.exists()
@@ -130,8 +132,9 @@ HOLDER = textwrap.dedent("""
 
 def test_a_lock_held_by_another_process_fails_at_once_naming_it(tmp_path):
     lock = tmp_path / ".r.lock"
-    holder = subprocess.Popen([sys.executable, "-c", HOLDER, str(lock)], stdout=subprocess.PIPE,
-                              text=True)
+    holder = subprocess.Popen(
+        [sys.executable, "-c", HOLDER, str(lock)], stdout=subprocess.PIPE, text=True
+    )
     try:
         assert holder.stdout.readline().strip() == "locked"
         start = time.monotonic()
@@ -162,12 +165,19 @@ def test_a_file_in_place_of_a_folder_is_reported_before_writing(tmp_path):
         files.check_output(tmp_path / "plain" / "r.txt", "--output")
 
 
-def test_an_unwritable_folder_is_reported_before_writing(tmp_path):
-    if os.geteuid() == 0:
-        pytest.skip("root writes everywhere")
+def test_an_unwritable_folder_is_reported_before_writing(tmp_path, monkeypatch):
     locked = tmp_path / "locked"
     locked.mkdir()
     locked.chmod(0o500)
+    if os.geteuid() == 0:  # root ignores permission bits: answer as the OS answers a user
+        real_access = os.access
+
+        def access_as_user(path, mode, **options):
+            if Path(path) == locked:
+                return not mode & os.W_OK
+            return real_access(path, mode, **options)
+
+        monkeypatch.setattr(os, "access", access_as_user)
     try:
         with pytest.raises(ValueError, match="not writable"):
             files.check_output(locked / "r.txt", "--output")

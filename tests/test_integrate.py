@@ -186,8 +186,11 @@ def test_error_decreases_with_tolerance():
 
 @pytest.mark.parametrize(
     ("method", "order", "steps"),
-    [("euler", 1, (0.02, 0.01, 0.005, 0.0025)), ("rk4", 4, (0.2, 0.1, 0.05, 0.025)),
-     ("dopri5", 5, (0.05, 0.025, 0.0125, 0.00625))],
+    [
+        ("euler", 1, (0.02, 0.01, 0.005, 0.0025)),
+        ("rk4", 4, (0.2, 0.1, 0.05, 0.025)),
+        ("dopri5", 5, (0.05, 0.025, 0.0125, 0.00625)),
+    ],
 )
 def test_fixed_step_convergence_order(method, order, steps):
     errors = []
@@ -333,8 +336,9 @@ def test_work_is_bounded_with_advice_for_a_stiff_system():
     steps shrink to the stiff time scale; the bound stops it with a clear error."""
     stiffness = 1e8  # y'' = -k y: steps of about 1e-4 s for rtol 1e-6, 10 s needs ~1e5
     fun = lambda t, y: np.array([y[1], -stiffness * y[0]])  # noqa: E731
-    with pytest.raises(integrate.IntegrationError,
-                       match="too stiff for an explicit method; use method 'exact'") as error:
+    with pytest.raises(
+        integrate.IntegrationError, match="too stiff for an explicit method; use method 'exact'"
+    ) as error:
         solve_rk45(fun, (0.0, 10.0), [1.0, 0.0], max_attempts=500)
     assert "500 steps (max_attempts)" in str(error.value)
     fine = solve_rk45(fun, (0.0, 1e-3), [1.0, 0.0], max_attempts=500)  # within the bound
@@ -351,8 +355,14 @@ def test_the_work_bound_counts_the_attempts_the_callback_sees():
     fun = lambda t, y: np.array([y[1], -1e8 * y[0]])  # noqa: E731
     attempts = []
     with pytest.raises(integrate.IntegrationError, match="120 steps"):
-        solve_rk45(fun, (0.0, 10.0), [1.0, 0.0], max_attempts=120, tableau=BOGACKI_SHAMPINE,
-                   callback=attempts.append)
+        solve_rk45(
+            fun,
+            (0.0, 10.0),
+            [1.0, 0.0],
+            max_attempts=120,
+            tableau=BOGACKI_SHAMPINE,
+            callback=attempts.append,
+        )
     assert len(attempts) == 120
 
 
@@ -360,16 +370,25 @@ def test_the_work_bound_counts_the_attempts_the_callback_sees():
 
 
 HEUN_EULER = integrate.ButcherTableau(
-    name="heun-euler", C=[0.0, 1.0], A=[[0.0, 0.0], [1.0, 0.0]], B=[0.5, 0.5], order=2,
-    E=[-0.5, 0.5], error_order=1,
+    name="heun-euler",
+    C=[0.0, 1.0],
+    A=[[0.0, 0.0], [1.0, 0.0]],
+    B=[0.5, 0.5],
+    order=2,
+    E=[-0.5, 0.5],
+    error_order=1,
 )
 """Heun's method with explicit Euler embedded: order 2(1), not FSAL, no dense output."""
 
 BOGACKI_SHAMPINE = integrate.ButcherTableau(
-    name="bs32", C=[0.0, 0.5, 0.75, 1.0],
+    name="bs32",
+    C=[0.0, 0.5, 0.75, 1.0],
     A=[[0, 0, 0, 0], [0.5, 0, 0, 0], [0, 0.75, 0, 0], [2 / 9, 1 / 3, 4 / 9, 0]],
-    B=[2 / 9, 1 / 3, 4 / 9, 0.0], order=3,
-    E=[2 / 9 - 7 / 24, 1 / 3 - 1 / 4, 4 / 9 - 1 / 3, -1 / 8], error_order=2, fsal=True,
+    B=[2 / 9, 1 / 3, 4 / 9, 0.0],
+    order=3,
+    E=[2 / 9 - 7 / 24, 1 / 3 - 1 / 4, 4 / 9 - 1 / 3, -1 / 8],
+    error_order=2,
+    fsal=True,
 )
 """The Bogacki-Shampine 3(2) pair (scipy's RK23), FSAL."""
 
@@ -380,8 +399,14 @@ def decay(t, y):
 
 def test_callback_sees_every_attempt_of_the_package_loop():
     attempts = []
-    solution = integrate.solve_rk45(lambda t, y: np.array([y[1], -40.0 * y[0]]), (0.0, 3.0),
-                                    [1.0, 0.0], rtol=1e-8, atol=1e-10, callback=attempts.append)
+    solution = integrate.solve_rk45(
+        lambda t, y: np.array([y[1], -40.0 * y[0]]),
+        (0.0, 3.0),
+        [1.0, 0.0],
+        rtol=1e-8,
+        atol=1e-10,
+        callback=attempts.append,
+    )
     accepted = [a for a in attempts if a.accepted]
     rejected = [a for a in attempts if not a.accepted]
     assert len(accepted) == solution.n_accepted and len(rejected) == solution.n_rejected > 0
@@ -393,8 +418,7 @@ def test_callback_sees_every_attempt_of_the_package_loop():
 
 @pytest.mark.parametrize("tableau, calls_per_attempt", [(HEUN_EULER, 1), (BOGACKI_SHAMPINE, 3)])
 def test_other_embedded_pairs_meet_the_tolerance(tableau, calls_per_attempt):
-    solution = integrate.solve_rk45(decay, (0.0, 2.0), [1.0], rtol=1e-6, atol=1e-9,
-                                    tableau=tableau)
+    solution = integrate.solve_rk45(decay, (0.0, 2.0), [1.0], rtol=1e-6, atol=1e-9, tableau=tableau)
     np.testing.assert_allclose(solution.y[:, 0], np.exp(-solution.t), rtol=1e-4)
     assert solution.method == tableau.name
     attempts = solution.n_accepted + solution.n_rejected
@@ -425,6 +449,7 @@ def test_bad_tableau_or_callback(kwargs, message):
     with pytest.raises(ValueError, match=message):
         integrate.solve_rk45(decay, (0.0, 1.0), [1.0], **kwargs)
 
+
 # ------------------------------------------------------------------------ batch of systems
 
 
@@ -450,8 +475,9 @@ def oscillator_exact(t, omega, zeta):
 def test_batch_of_one_takes_the_steps_of_solve_rk45():
     t_eval = np.linspace(0.0, 5.0, 41)
     single = solve_rk45(forced_oscillator, (0.0, 5.0), [1.0, 0.0], t_eval=t_eval)
-    batch = solve_rk45_batch(lambda t, Y: forced_oscillator(t, Y[0])[None], (0.0, 5.0),
-                             [[1.0, 0.0]], t_eval=t_eval)
+    batch = solve_rk45_batch(
+        lambda t, Y: forced_oscillator(t, Y[0])[None], (0.0, 5.0), [[1.0, 0.0]], t_eval=t_eval
+    )
     # the same steps and solution, up to rounding (the stage sums are formed in another order)
     assert (batch.n_accepted, batch.n_rejected) == (single.n_accepted, single.n_rejected)
     np.testing.assert_allclose(batch.step_sizes, single.step_sizes, rtol=1e-8)
@@ -463,16 +489,23 @@ def test_batch_shares_the_step_of_its_hardest_system():
     omegas, zetas = np.array([1.0, 5.0, 30.0]), np.array([0.05, 0.2, 0.01])
     t_eval = np.linspace(0.0, 3.0, 31)
     y0 = np.tile([1.0, 0.0], (3, 1))
-    batch = solve_rk45_batch(oscillators(omegas, zetas), (0.0, 3.0), y0, t_eval=t_eval,
-                             rtol=1e-8, atol=1e-10)
+    batch = solve_rk45_batch(
+        oscillators(omegas, zetas), (0.0, 3.0), y0, t_eval=t_eval, rtol=1e-8, atol=1e-10
+    )
     assert batch.y.shape == (3, 31, 2)
     alone = []
     for i, (omega, zeta) in enumerate(zip(omegas, zetas)):
         exact = oscillator_exact(t_eval, omega, zeta)
         scale = np.abs(exact).max(axis=0)
         assert np.all(np.abs(batch.y[i] - exact) <= 1e-6 * scale)
-        single = solve_rk45(lambda t, y, i=i: oscillators(omegas[i:i + 1], zetas[i:i + 1])(
-            t, y[None])[0], (0.0, 3.0), [1.0, 0.0], t_eval=t_eval, rtol=1e-8, atol=1e-10)
+        single = solve_rk45(
+            lambda t, y, i=i: oscillators(omegas[i : i + 1], zetas[i : i + 1])(t, y[None])[0],
+            (0.0, 3.0),
+            [1.0, 0.0],
+            t_eval=t_eval,
+            rtol=1e-8,
+            atol=1e-10,
+        )
         assert np.all(np.abs(batch.y[i] - single.y) <= 1e-6 * scale)
         alone.append(single.n_accepted)
     # the stiff-enough 30 rad/s oscillator sets the pace: at least as many steps as it alone
@@ -487,33 +520,45 @@ def test_batch_forcing_is_added_at_the_stage_times():
 
     def forcing(t, h):
         seen.append((t, h))
-        return (gains[None, :, None] * np.cos(t + C * h)[:, None, None])
+        return gains[None, :, None] * np.cos(t + C * h)[:, None, None]
 
     t_eval = np.linspace(0.0, 6.0, 13)
-    sol = solve_rk45_batch(lambda t, Y: np.zeros_like(Y), (0.0, 6.0), np.zeros((3, 1)),
-                           t_eval=t_eval, rtol=1e-9, atol=1e-12, forcing=forcing)
+    sol = solve_rk45_batch(
+        lambda t, Y: np.zeros_like(Y),
+        (0.0, 6.0),
+        np.zeros((3, 1)),
+        t_eval=t_eval,
+        rtol=1e-9,
+        atol=1e-12,
+        forcing=forcing,
+    )
     np.testing.assert_allclose(sol.y[:, :, 0], gains[:, None] * np.sin(t_eval), atol=1e-8)
     assert seen[0] == (0.0, 0.0) and all(h > 0 for _, h in seen[2:])
 
 
 def test_batch_default_output_and_max_step():
-    sol = solve_rk45_batch(oscillators([2.0, 3.0], [0.1, 0.1]), (0.0, 1.0),
-                           np.tile([1.0, 0.0], (2, 1)), max_step=0.01)
+    sol = solve_rk45_batch(
+        oscillators([2.0, 3.0], [0.1, 0.1]), (0.0, 1.0), np.tile([1.0, 0.0], (2, 1)), max_step=0.01
+    )
     assert sol.t[0] == 0.0 and sol.t[-1] == 1.0 and sol.y.shape == (2, sol.t.size, 2)
     assert np.all(sol.step_sizes <= 0.01 + 1e-15)
 
 
-@pytest.mark.parametrize("kwargs, match", [
-    (dict(y0=[1.0, 0.0]), r"y0 must be an \(N, n\) array"),
-    (dict(rtol=1e-20), "rtol must be at least"),
-    (dict(atol=[1e-9, 1e-9, 1e-9]), "atol must be a non-negative number or an array of shape"),
-    (dict(t_span=(1.0, 0.0)), "t_span must be increasing"),
-    (dict(fun=lambda t, Y: Y[:, :1]), r"fun\(t, Y\) must return shape \(2, 2\)"),
-    (dict(forcing="road"), "must be callables"),
-])
+@pytest.mark.parametrize(
+    "kwargs, match",
+    [
+        (dict(y0=[1.0, 0.0]), r"y0 must be an \(N, n\) array"),
+        (dict(rtol=1e-20), "rtol must be at least"),
+        (dict(atol=[1e-9, 1e-9, 1e-9]), "atol must be a non-negative number or an array of shape"),
+        (dict(t_span=(1.0, 0.0)), "t_span must be increasing"),
+        (dict(fun=lambda t, Y: Y[:, :1]), r"fun\(t, Y\) must return shape \(2, 2\)"),
+        (dict(forcing="road"), "must be callables"),
+    ],
+)
 def test_batch_rejects_bad_input(kwargs, match):
-    arguments = dict(fun=oscillators([1.0, 2.0], [0.1, 0.1]), t_span=(0.0, 1.0),
-                     y0=np.tile([1.0, 0.0], (2, 1)))
+    arguments = dict(
+        fun=oscillators([1.0, 2.0], [0.1, 0.1]), t_span=(0.0, 1.0), y0=np.tile([1.0, 0.0], (2, 1))
+    )
     arguments.update(kwargs)
     with pytest.raises(ValueError, match=match):
         solve_rk45_batch(**arguments)

@@ -15,8 +15,15 @@ def fronts(count=3, seed=0, infeasible=False):
     items = []
     for g in range(1, count + 1):
         violation = rng.uniform(0, 1e-3, g + 1) if infeasible else np.zeros(g + 1)
-        items.append(Generation(g, rng.uniform(1e3, 5e4, (g + 1, 4)), rng.uniform(0, 1, (g + 1, 3)),
-                                violation, n_evaluations=10 * g))
+        items.append(
+            Generation(
+                g,
+                rng.uniform(1e3, 5e4, (g + 1, 4)),
+                rng.uniform(0, 1, (g + 1, 3)),
+                violation,
+                n_evaluations=10 * g,
+            )
+        )
     return items
 
 
@@ -84,8 +91,7 @@ def test_a_line_cut_short_by_a_killed_run_is_left_out(tmp_path):
         ('{"format_version": 1, "settings": {}}\n', "format_version must be 2"),
         ("", "it is empty"),
         ("\x00\x01 not json\n", "line 1"),
-        ('{"format_version": 2, "run": "x", "settings": {}}\n{"generation": 1, "X": 3}\n',
-         "'F'"),
+        ('{"format_version": 2, "run": "x", "settings": {}}\n{"generation": 1, "X": 3}\n', "'F'"),
     ],
 )
 def test_damaged_json_records_give_one_line_errors(tmp_path, content, message):
@@ -98,15 +104,28 @@ def test_damaged_json_records_give_one_line_errors(tmp_path, content, message):
 
 def test_damaged_checkpoints_give_one_line_errors(tmp_path):
     output = tmp_path / "run.txt"
-    arguments = ["optimize", "--pop-size", "8", "--generations", "2", "--no-progress",
-                 "--output", str(output)]
+    arguments = [
+        "optimize",
+        "--pop-size",
+        "8",
+        "--generations",
+        "2",
+        "--no-progress",
+        "--output",
+        str(output),
+    ]
     assert cli.main(arguments) == 0
     checkpoint = results.checkpoint_path(tmp_path / "run.json")
     good = json.loads(checkpoint.read_text())
     broken_state = json.loads(json.dumps(good))
     del broken_state["checkpoint"]["rng_state"]["state"]["state"]
-    for damaged in (None, [1, 2], {"format_version": 2}, broken_state,
-                    {**good, "checkpoint": {**good["checkpoint"], "X": "oops"}}):
+    for damaged in (
+        None,
+        [1, 2],
+        {"format_version": 2},
+        broken_state,
+        {**good, "checkpoint": {**good["checkpoint"], "X": "oops"}},
+    ):
         checkpoint.write_text(json.dumps(damaged))
         with pytest.raises(ValueError, match="checkpoint") as error:
             results.read_checkpoint(checkpoint)
@@ -131,8 +150,23 @@ def test_cost_of_a_generation_does_not_grow_with_the_run(tmp_path, monkeypatch):
     monkeypatch.setattr(files, "append", count_append)
     monkeypatch.setattr(files, "write_atomically", count_write)
     output = tmp_path / "run.txt"
-    assert cli.main(["optimize", "--pop-size", "8", "--generations", "30", "--seed", "3",
-                     "--no-progress", "--output", str(output)]) == 0
+    assert (
+        cli.main(
+            [
+                "optimize",
+                "--pop-size",
+                "8",
+                "--generations",
+                "30",
+                "--seed",
+                "3",
+                "--no-progress",
+                "--output",
+                str(output),
+            ]
+        )
+        == 0
+    )
     # two headers, then per generation: two appends and one checkpoint write
     per_generation = [sum(size for _, size in written[2 + 3 * g : 5 + 3 * g]) for g in range(30)]
     assert [kind for kind, _ in written[2:5]] == ["append", "append", "write"]
@@ -141,5 +175,7 @@ def test_cost_of_a_generation_does_not_grow_with_the_run(tmp_path, monkeypatch):
     monkeypatch.undo()
     assert output.read_text() == results.format_text(
         results.read_json(tmp_path / "run.json")["generations"],
-        ["body_acceleration", "travel_front", "travel_rear"], ["k3", "k4", "c1", "c2"],
-        run=results.run_id(results.read_json(tmp_path / "run.json")["settings"]))
+        ["body_acceleration", "travel_front", "travel_rear"],
+        ["k3", "k4", "c1", "c2"],
+        run=results.run_id(results.read_json(tmp_path / "run.json")["settings"]),
+    )

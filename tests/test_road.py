@@ -226,14 +226,16 @@ def test_default_profile_by_fft_equals_the_sum_of_cosines(length):
     np.testing.assert_allclose(h, road.height(x), rtol=0, atol=1e-12 * road.rms_height)
 
 
-@pytest.mark.parametrize(("length", "step"), [(60.03, 0.05), (250.005, 0.05), (333.3, 0.07),
-                                           (1000.013, 0.02)])
+@pytest.mark.parametrize(
+    ("length", "step"), [(60.03, 0.05), (250.005, 0.05), (333.3, 0.07), (1000.013, 0.02)]
+)
 def test_profile_of_any_length_by_chirp_z_equals_the_sum_of_cosines(length, step, monkeypatch):
     """A length that is not a multiple of the step (``--length 10000.005 --step 0.01`` took
     14 minutes by the sum of cosines): the chirp z-transform gives the same heights, blocks of
     samples included, and never falls back to the slow sum."""
-    road = RandomRoad(length=length, step=step, min_wavelength=2.5 * step, max_wavelength=30.0,
-                      seed=3)
+    road = RandomRoad(
+        length=length, step=step, min_wavelength=2.5 * step, max_wavelength=30.0, seed=3
+    )
     reference = road.harmonics.height(step * np.arange(int(length / step + 1e-9) + 1))
 
     def slow(*arguments, **options):
@@ -346,8 +348,17 @@ def test_bump_closed_form_values():
     bump = BumpRoad(peak=0.05, length=2.0, start=3.0)
     x = np.array([-1.0, 2.999, 3.0, 3.5, 4.0, 4.5, 5.0, 5.001, 9.0])
     _, h = bump.profile(x)
-    expected = [0.0, 0.0, 0.0, 0.025 * (1 - math.cos(math.pi / 2)), 0.05,
-                0.025 * (1 - math.cos(3 * math.pi / 2)), 0.0, 0.0, 0.0]
+    expected = [
+        0.0,
+        0.0,
+        0.0,
+        0.025 * (1 - math.cos(math.pi / 2)),
+        0.05,
+        0.025 * (1 - math.cos(3 * math.pi / 2)),
+        0.0,
+        0.0,
+        0.0,
+    ]
     np.testing.assert_allclose(h, expected, rtol=0, atol=1e-15)
     assert bump.profile(4.0)[1] == pytest.approx(0.05, abs=1e-15)  # the peak, at the middle
     assert h.max() == pytest.approx(bump.peak)
@@ -448,8 +459,9 @@ def test_bump_response_agrees_with_lsim():
 
     car, bump, velocity = QuarterCar(), BumpRoad(0.05, 1.0, start=1.0), 5.0
     # lsim holds the input linearly between samples: its error falls as dt^2 (2e-6 at 0.1 ms)
-    result = simulate(car, bump, velocity, 3.0, 1e-4, method="scipy", rtol=1e-9, atol=1e-12,
-                      max_step=0.01)
+    result = simulate(
+        car, bump, velocity, 3.0, 1e-4, method="scipy", rtol=1e-9, atol=1e-12, max_step=0.01
+    )
     system = car.state_space()
     t = result.t
     q = bump.at_time(t, velocity)
@@ -479,8 +491,9 @@ def test_every_road_honours_the_road_protocol():
         x = np.linspace(-1.0, 3.0, 41)
         # height(x) is the profile at distances, at_time the same profile under a moving tyre.
         np.testing.assert_array_equal(road.height(x), road.profile(x)[1])
-        np.testing.assert_allclose(road.at_time(x / 8.0, 8.0, 0.1), road.height(x - 0.8),
-                                   rtol=1e-12, atol=1e-15)
+        np.testing.assert_allclose(
+            road.at_time(x / 8.0, 8.0, 0.1), road.height(x - 0.8), rtol=1e-12, atol=1e-15
+        )
     assert isinstance(sine, HarmonicProfile) and isinstance(random_road, HarmonicProfile)
     assert not isinstance(bump, HarmonicProfile)
     assert bump.height(1.0) == pytest.approx(0.05)  # the top, in the middle of the bump

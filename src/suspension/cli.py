@@ -14,7 +14,6 @@ The files of a run belong to it: a run does not overwrite another run's files wi
 from __future__ import annotations
 
 import argparse
-import os
 import sys
 from collections.abc import Sequence
 from pathlib import Path
@@ -42,9 +41,14 @@ CAR_PARAMETERS = {
 #: The car parameters the command accepts (low, high, unit): from a small model car to a heavy
 #: truck axle; outside them the derived design bounds overflow.
 CAR_RANGES = {
-    "ms": (1.0, 1e5, "kg"), "Iy": (0.1, 1e7, "kg m^2"), "m1": (0.1, 1e4, "kg"),
-    "m2": (0.1, 1e4, "kg"), "a": (0.01, 20.0, "m"), "b": (0.01, 20.0, "m"),
-    "k1": (10.0, 1e9, "N/m"), "k2": (10.0, 1e9, "N/m"),
+    "ms": (1.0, 1e5, "kg"),
+    "Iy": (0.1, 1e7, "kg m^2"),
+    "m1": (0.1, 1e4, "kg"),
+    "m2": (0.1, 1e4, "kg"),
+    "a": (0.01, 20.0, "m"),
+    "b": (0.01, 20.0, "m"),
+    "k1": (10.0, 1e9, "N/m"),
+    "k2": (10.0, 1e9, "N/m"),
 }
 #: Work above these is refused before it starts (``--allow-large`` runs it anyway).
 MEMORY_LIMIT = 2e9  # bytes
@@ -57,14 +61,20 @@ OPTIMIZE_BYTES_PER_DESIGN = 3000
 TIME_DOMAIN_BYTES_PER_STEP = 256  # per design and output time: 8 states, 8 bytes, 4 copies
 #: Exit status of a constrained run that finished with no design meeting the limit.
 INFEASIBLE_STATUS = 3
-EPILOG = ("exit status: 0 done; 2 a user error (bad option, damaged or foreign file, work above "
-          "the size limits); 3 a --travel-limit run finished but no design meets the limit; "
-          "130 interrupted (continue with --resume)")
+EPILOG = (
+    "exit status: 0 done; 2 a user error (bad option, damaged or foreign file, work above "
+    "the size limits); 3 a --travel-limit run finished but no design meets the limit; "
+    "130 interrupted (continue with --resume)"
+)
 CARS = {"half": HalfCar, "seated": SeatedHalfCar}
 """The vehicle models of ``--car``: the paper's half-car, or the half-car with a driver's seat
 (whose seat spring k_seat and damper c_seat are then optimized too)."""
-DESIGN = {"k3": "front spring, N/m", "k4": "rear spring, N/m", "c1": "front damper, N s/m",
-          "c2": "rear damper, N s/m"}
+DESIGN = {
+    "k3": "front spring, N/m",
+    "k4": "rear spring, N/m",
+    "c1": "front damper, N s/m",
+    "c2": "rear damper, N s/m",
+}
 
 
 class UserError(Exception):
@@ -73,46 +83,66 @@ class UserError(Exception):
 
 # ----------------------------------------------------------------------------- arguments
 
+
 def _add_road(parser: argparse.ArgumentParser) -> None:
     road = RandomRoad()
     group = parser.add_argument_group("road (the paper's generator)")
-    group.add_argument("--roughness", default="C",
-                       help="ISO 8608 class A-H or Gd(n0) in m^3 (default C)")
+    group.add_argument(
+        "--roughness", default="C", help="ISO 8608 class A-H or Gd(n0) in m^3 (default C)"
+    )
     group.add_argument("--length", type=float, default=road.length, help="road length, m")
     group.add_argument("--step", type=float, default=road.step, help="sampling step, m")
-    group.add_argument("--min-wavelength", type=float, default=road.min_wavelength,
-                       help="shortest wavelength, m")
-    group.add_argument("--max-wavelength", type=float, default=road.max_wavelength,
-                       help="longest wavelength, m")
+    group.add_argument(
+        "--min-wavelength", type=float, default=road.min_wavelength, help="shortest wavelength, m"
+    )
+    group.add_argument(
+        "--max-wavelength", type=float, default=road.max_wavelength, help="longest wavelength, m"
+    )
     low, high = check.VELOCITY_RANGE
-    group.add_argument("--velocity", type=float, default=20.0,
-                       help=f"speed, m/s, {low:g} to {high:g} (default 20)")
+    group.add_argument(
+        "--velocity", type=float, default=20.0, help=f"speed, m/s, {low:g} to {high:g} (default 20)"
+    )
     group.add_argument("--road-seed", type=int, default=0, help="seed of the random phases")
 
 
 def _add_car(parser: argparse.ArgumentParser) -> None:
     car = HalfCar()
     group = parser.add_argument_group("car (defaults: the package's HalfCar)")
-    group.add_argument("--car", choices=sorted(CARS), default="half",
-                       help="half: the paper's 4-DOF half-car (default); seated: with a driver's "
-                            "seat (5 DOF; k_seat, c_seat optimized too, seat_acceleration_wk "
-                            "available as an objective)")
+    group.add_argument(
+        "--car",
+        choices=sorted(CARS),
+        default="half",
+        help="half: the paper's 4-DOF half-car (default); seated: with a driver's "
+        "seat (5 DOF; k_seat, c_seat optimized too, seat_acceleration_wk "
+        "available as an objective)",
+    )
     for name, text in CAR_PARAMETERS.items():
         low, high, _ = CAR_RANGES[name]
-        group.add_argument(f"--{name}", type=float, default=getattr(car, name),
-                           help=f"{text}, {low:g} to {high:g} (default {getattr(car, name):g})")
+        group.add_argument(
+            f"--{name}",
+            type=float,
+            default=getattr(car, name),
+            help=f"{text}, {low:g} to {high:g} (default {getattr(car, name):g})",
+        )
 
 
 def _add_method(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("--method", default="frequency",
-                        choices=["frequency", "exact", "rk45", "scipy"],
-                        help="frequency domain (exact steady state, default) or a time-domain run")
-    parser.add_argument("--duration", type=float, default=10.0,
-                        help="time-domain methods: length of the run, s")
+    parser.add_argument(
+        "--method",
+        default="frequency",
+        choices=["frequency", "exact", "rk45", "scipy"],
+        help="frequency domain (exact steady state, default) or a time-domain run",
+    )
+    parser.add_argument(
+        "--duration", type=float, default=10.0, help="time-domain methods: length of the run, s"
+    )
     parser.add_argument("--dt", type=float, default=0.005, help="time-domain methods: step, s")
-    parser.add_argument("--allow-large", action="store_true",
-                        help=f"run work estimated above the limits (memory "
-                             f"{MEMORY_LIMIT / 1e9:g} GB, {ROAD_SAMPLES_LIMIT:,} road samples)")
+    parser.add_argument(
+        "--allow-large",
+        action="store_true",
+        help=f"run work estimated above the limits (memory "
+        f"{MEMORY_LIMIT / 1e9:g} GB, {ROAD_SAMPLES_LIMIT:,} road samples)",
+    )
 
 
 def _parser() -> argparse.ArgumentParser:
@@ -124,10 +154,13 @@ def _parser() -> argparse.ArgumentParser:
     commands = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
 
     optimize = commands.add_parser(
-        "optimize", help="tune k3, k4, c1, c2 with NSGA-II and write the results files",
+        "optimize",
+        help="tune k3, k4, c1, c2 with NSGA-II and write the results files",
         description="Tune the half-car's springs and dampers with NSGA-II. Writes the paper's "
-                    "results text file, a JSON Lines record with the settings and every "
-                    "generation, and a checkpoint to --resume from.", epilog=EPILOG)
+        "results text file, a JSON Lines record with the settings and every "
+        "generation, and a checkpoint to --resume from.",
+        epilog=EPILOG,
+    )
     _add_road(optimize)
     _add_car(optimize)
     _add_method(optimize)
@@ -137,48 +170,84 @@ def _parser() -> argparse.ArgumentParser:
     group.add_argument("--seed", type=int, default=0, help="seed of NSGA-II")
     group.add_argument("--crossover", default="sbx", choices=["sbx", "one_point"])
     group.add_argument("--mutation", default="polynomial", choices=["polynomial", "random_reset"])
-    group.add_argument("--objectives", default=",".join(PAPER_OBJECTIVES),
-                       help=f"comma-separated, from {', '.join(OBJECTIVES)} (and "
-                            "seat_acceleration, seat_acceleration_wk with --car seated)")
-    group.add_argument("--with-tyres", action="store_true",
-                       help="also optimize the tyre stiffnesses k1, k2")
-    group.add_argument("--travel-limit", type=float, default=None,
-                       help="RMS front and rear travel must stay below this, m")
+    group.add_argument(
+        "--objectives",
+        default=",".join(PAPER_OBJECTIVES),
+        help=f"comma-separated, from {', '.join(OBJECTIVES)} (and "
+        "seat_acceleration, seat_acceleration_wk with --car seated)",
+    )
+    group.add_argument(
+        "--with-tyres", action="store_true", help="also optimize the tyre stiffnesses k1, k2"
+    )
+    group.add_argument(
+        "--travel-limit",
+        type=float,
+        default=None,
+        help="RMS front and rear travel must stay below this, m",
+    )
     group = optimize.add_argument_group("output")
-    group.add_argument("--output", type=Path, default=Path("results.txt"),
-                       help="the paper's results text file (default results.txt)")
-    group.add_argument("--json", type=Path, default=None,
-                       help="machine-readable record (default: the output name with .json)")
-    group.add_argument("--resume", action="store_true",
-                       help="continue an interrupted run from its checkpoint's last generation")
-    group.add_argument("--force", action="store_true",
-                       help="overwrite the files of another run (or of this one) at these paths")
+    group.add_argument(
+        "--output",
+        type=Path,
+        default=Path("results.txt"),
+        help="the paper's results text file (default results.txt)",
+    )
+    group.add_argument(
+        "--json",
+        type=Path,
+        default=None,
+        help="machine-readable record (default: the output name with .json)",
+    )
+    group.add_argument(
+        "--resume",
+        action="store_true",
+        help="continue an interrupted run from its checkpoint's last generation",
+    )
+    group.add_argument(
+        "--force",
+        action="store_true",
+        help="overwrite the files of another run (or of this one) at these paths",
+    )
     group.add_argument("--no-progress", action="store_true", help="no progress bar")
 
     evaluate = commands.add_parser(
-        "evaluate", help="one design: the RMS objectives and the ISO 2631 comfort class",
+        "evaluate",
+        help="one design: the RMS objectives and the ISO 2631 comfort class",
         description="Evaluate one design (the paper's 'Process this solution').",
-        epilog=EPILOG)
+        epilog=EPILOG,
+    )
     for name, text in DESIGN.items():
-        evaluate.add_argument(f"--{name}", type=float, default=getattr(HalfCar(), name),
-                              help=f"{text} (default {getattr(HalfCar(), name):g})")
+        evaluate.add_argument(
+            f"--{name}",
+            type=float,
+            default=getattr(HalfCar(), name),
+            help=f"{text} (default {getattr(HalfCar(), name):g})",
+        )
     _add_road(evaluate)
     _add_car(evaluate)
     _add_method(evaluate)
 
-    road = commands.add_parser("road", help="generate a road; save its profile plot and data",
-                               description="Generate a road (the paper's 'Show road').",
-                               epilog=EPILOG)
+    road = commands.add_parser(
+        "road",
+        help="generate a road; save its profile plot and data",
+        description="Generate a road (the paper's 'Show road').",
+        epilog=EPILOG,
+    )
     _add_road(road)
-    road.add_argument("--allow-large", action="store_true",
-                      help=f"write more than {ROAD_SAMPLES_LIMIT:,} road samples")
-    road.add_argument("--plot", type=Path, default=Path("road.png"),
-                      help="figure file (.png, .pdf, .svg, ...)")
+    road.add_argument(
+        "--allow-large",
+        action="store_true",
+        help=f"write more than {ROAD_SAMPLES_LIMIT:,} road samples",
+    )
+    road.add_argument(
+        "--plot", type=Path, default=Path("road.png"), help="figure file (.png, .pdf, .svg, ...)"
+    )
     road.add_argument("--data", type=Path, default=Path("road.csv"), help="CSV of x (m), h (m)")
     return parser
 
 
 # --------------------------------------------------------------------------- building
+
 
 def _road(arguments) -> RandomRoad:
     roughness = arguments.roughness
@@ -186,10 +255,15 @@ def _road(arguments) -> RandomRoad:
         roughness = float(roughness)
     except ValueError:
         roughness = roughness.upper()
-    return RandomRoad(length=arguments.length, step=arguments.step, roughness=roughness,
-                      min_wavelength=arguments.min_wavelength,
-                      max_wavelength=arguments.max_wavelength, velocity=arguments.velocity,
-                      seed=arguments.road_seed)
+    return RandomRoad(
+        length=arguments.length,
+        step=arguments.step,
+        roughness=roughness,
+        min_wavelength=arguments.min_wavelength,
+        max_wavelength=arguments.max_wavelength,
+        velocity=arguments.velocity,
+        seed=arguments.road_seed,
+    )
 
 
 def _car(arguments) -> HalfCar:
@@ -199,10 +273,28 @@ def _car(arguments) -> HalfCar:
 
 def _settings(arguments) -> dict:
     """Everything that decides the run, as plain JSON-able values."""
-    keys = ["roughness", "length", "step", "min_wavelength", "max_wavelength", "velocity",
-            "road_seed", "car", *CAR_PARAMETERS, "method", "duration", "dt", "pop_size",
-            "generations", "seed", "crossover", "mutation", "objectives", "with_tyres",
-            "travel_limit"]
+    keys = [
+        "roughness",
+        "length",
+        "step",
+        "min_wavelength",
+        "max_wavelength",
+        "velocity",
+        "road_seed",
+        "car",
+        *CAR_PARAMETERS,
+        "method",
+        "duration",
+        "dt",
+        "pop_size",
+        "generations",
+        "seed",
+        "crossover",
+        "mutation",
+        "objectives",
+        "with_tyres",
+        "travel_limit",
+    ]
     return {key: getattr(arguments, key) for key in keys}
 
 
@@ -213,14 +305,20 @@ def _problem(arguments):
     car = _car(arguments)
     tyres = ("k1", "k2") if arguments.with_tyres else ()
     return SuspensionProblem(
-        car=car, road=_road(arguments), velocity=arguments.velocity,
-        objectives=objectives, variables=car.design_parameters + tyres,
-        method=arguments.method, travel_limit=arguments.travel_limit,
-        duration=arguments.duration, dt=arguments.dt,
+        car=car,
+        road=_road(arguments),
+        velocity=arguments.velocity,
+        objectives=objectives,
+        variables=car.design_parameters + tyres,
+        method=arguments.method,
+        travel_limit=arguments.travel_limit,
+        duration=arguments.duration,
+        dt=arguments.dt,
     )
 
 
 # --------------------------------------------------------------------------- commands
+
 
 def _check_common(arguments) -> None:
     """Check the options every command shares, naming the option (``--road-seed``, ...)."""
@@ -265,21 +363,31 @@ def _check_work(arguments, designs: int, n_var: int = 4, n_obj: int = 3) -> None
         return
     estimates = []
     if arguments.command == "optimize":
-        estimates.append((optimize_bytes(designs, arguments.generations, n_var, n_obj),
-                          f"--pop-size {designs} for --generations {arguments.generations} "
-                          f"(memory linear in the population: {OPTIMIZE_BYTES_PER_DESIGN} bytes a "
-                          f"design for the generation being made, {16 * (n_var + n_obj) + 64} "
-                          "for each generation kept)"))
+        estimates.append(
+            (
+                optimize_bytes(designs, arguments.generations, n_var, n_obj),
+                f"--pop-size {designs} for --generations {arguments.generations} "
+                f"(memory linear in the population: {OPTIMIZE_BYTES_PER_DESIGN} bytes a "
+                f"design for the generation being made, {16 * (n_var + n_obj) + 64} "
+                "for each generation kept)",
+            )
+        )
     if arguments.method != "frequency":
         steps = arguments.duration / arguments.dt
-        estimates.append((TIME_DOMAIN_BYTES_PER_STEP * steps * designs,
-                          f"--duration {arguments.duration:g} s at --dt {arguments.dt:g} s is "
-                          f"{steps:.3g} time steps for each of {designs} designs"))
+        estimates.append(
+            (
+                TIME_DOMAIN_BYTES_PER_STEP * steps * designs,
+                f"--duration {arguments.duration:g} s at --dt {arguments.dt:g} s is "
+                f"{steps:.3g} time steps for each of {designs} designs",
+            )
+        )
     for size, what in estimates:
         if size > MEMORY_LIMIT:
-            raise UserError(f"{what}: about {_gigabytes(size)} of memory, above the limit of "
-                            f"{_gigabytes(MEMORY_LIMIT)}; make it smaller, or run it anyway "
-                            "with --allow-large")
+            raise UserError(
+                f"{what}: about {_gigabytes(size)} of memory, above the limit of "
+                f"{_gigabytes(MEMORY_LIMIT)}; make it smaller, or run it anyway "
+                "with --allow-large"
+            )
 
 
 #: |h lambda| at the edge of the Dormand-Prince 5(4) stability region on the negative real axis.
@@ -300,11 +408,13 @@ def _check_explicit_steps(arguments, car: HalfCar) -> None:
     fastest = float(np.abs(np.linalg.eigvals(car.state_space().A)).max())
     steps = arguments.duration * fastest / EXPLICIT_STABILITY
     if steps > MAX_ATTEMPTS:
-        raise UserError(f"--method {arguments.method}: the fastest mode of this design "
-                        f"(|lambda| = {fastest:.3g} 1/s) needs at least {steps:.3g} explicit "
-                        f"steps over --duration {arguments.duration:g} s, above the bound of "
-                        f"{MAX_ATTEMPTS}: the design is too stiff for an explicit method; use "
-                        "--method exact")
+        raise UserError(
+            f"--method {arguments.method}: the fastest mode of this design "
+            f"(|lambda| = {fastest:.3g} 1/s) needs at least {steps:.3g} explicit "
+            f"steps over --duration {arguments.duration:g} s, above the bound of "
+            f"{MAX_ATTEMPTS}: the design is too stiff for an explicit method; use "
+            "--method exact"
+        )
 
 
 def _paths(arguments) -> dict[str, Path]:
@@ -315,10 +425,15 @@ def _paths(arguments) -> dict[str, Path]:
     if json_path.suffix != ".json":
         raise UserError(f"--json must end with .json, got {str(json_path)!r}")
     if arguments.output.suffix == ".json":
-        raise UserError(f"--output is the text file; give it a name not ending with .json, got "
-                        f"{str(arguments.output)!r}")
-    paths = {"--output": arguments.output, "--json": json_path,
-             "the checkpoint": checkpoint_path(json_path)}
+        raise UserError(
+            f"--output is the text file; give it a name not ending with .json, got "
+            f"{str(arguments.output)!r}"
+        )
+    paths = {
+        "--output": arguments.output,
+        "--json": json_path,
+        "the checkpoint": checkpoint_path(json_path),
+    }
     files.check_distinct(paths)
     for name, path in paths.items():
         files.check_output(path, name)
@@ -332,8 +447,10 @@ class _Lock(files.RunLock):
         try:
             return super().__enter__()
         except OSError as error:
-            raise UserError(f"cannot create the lock file {str(self.path)!r} beside the outputs: "
-                            f"{error.strerror}") from None
+            raise UserError(
+                f"cannot create the lock file {str(self.path)!r} beside the outputs: "
+                f"{error.strerror}"
+            ) from None
 
 
 def _lock(path: Path, owner: str) -> files.RunLock:
@@ -353,15 +470,21 @@ def _refuse_overwrite(paths: dict[str, Path], run_files, generations: int) -> No
         try:
             header = results.read_header(json_path)
         except (ValueError, OSError):
-            raise UserError(f"--json {str(json_path)!r} exists and is not a record of suspension "
-                            "optimize; choose another name, or overwrite it with --force") from None
+            raise UserError(
+                f"--json {str(json_path)!r} exists and is not a record of suspension "
+                "optimize; choose another name, or overwrite it with --force"
+            ) from None
         if header["run"] != run_files.run:
-            changed = sorted(key for key in run_files.settings
-                             if header["settings"].get(key) != results._to_json(
-                                 run_files.settings[key]))
-            raise UserError(f"--json {str(json_path)!r} holds a different run (settings that "
-                            f"differ: {', '.join(changed) or 'none'}); choose another --output, "
-                            "or overwrite it with --force")
+            changed = sorted(
+                key
+                for key in run_files.settings
+                if header["settings"].get(key) != results._to_json(run_files.settings[key])
+            )
+            raise UserError(
+                f"--json {str(json_path)!r} holds a different run (settings that "
+                f"differ: {', '.join(changed) or 'none'}); choose another --output, "
+                "or overwrite it with --force"
+            )
         done = 0
         if checkpoint.exists():
             try:
@@ -369,13 +492,19 @@ def _refuse_overwrite(paths: dict[str, Path], run_files, generations: int) -> No
             except (ValueError, OSError):
                 done = 0
         if done >= generations:
-            raise UserError(f"{str(json_path)!r} already holds this run, complete ({done} "
-                            "generations); nothing to do (--force writes it again)")
-        raise UserError(f"{str(json_path)!r} holds this run, interrupted after generation {done}:"
-                        " continue it with --resume, or start it over with --force")
+            raise UserError(
+                f"{str(json_path)!r} already holds this run, complete ({done} "
+                "generations); nothing to do (--force writes it again)"
+            )
+        raise UserError(
+            f"{str(json_path)!r} holds this run, interrupted after generation {done}:"
+            " continue it with --resume, or start it over with --force"
+        )
     name = existing[0]
-    raise UserError(f"{name} {str(paths[name])!r} exists and is not part of a run with these "
-                    "settings; choose another name, or overwrite it with --force")
+    raise UserError(
+        f"{name} {str(paths[name])!r} exists and is not part of a run with these "
+        "settings; choose another name, or overwrite it with --force"
+    )
 
 
 def _resume(run_files, paths: dict[str, Path], generations: int):
@@ -386,9 +515,11 @@ def _resume(run_files, paths: dict[str, Path], generations: int):
         raise UserError(f"--resume: no results file {str(json_path)!r} to continue from")
     header = results.read_header(json_path)
     if header["run"] != run_files.run:
-        changed = sorted(key for key in run_files.settings
-                         if header["settings"].get(key) != results._to_json(
-                             run_files.settings[key]))
+        changed = sorted(
+            key
+            for key in run_files.settings
+            if header["settings"].get(key) != results._to_json(run_files.settings[key])
+        )
         raise UserError(f"--resume: the settings differ from the interrupted run's: {changed}")
     checkpoint = run_files.resume()
     return checkpoint
@@ -405,10 +536,14 @@ def _feasibility(problem, last) -> tuple[str, str | None, int]:
         return (f", all within --travel-limit {limit:g} m (RMS travel front and rear)", None, 0)
     best = int(np.argmin(last.violation))
     travel = 1e3 * (problem.constraints(np.asarray(last.X[best : best + 1]))[0] + limit)
-    return ("", f"no design meets --travel-limit {limit:g} m: the least-violating one (design "
-            f"{best + 1} of the final front, marked 'infeasible' in the files) misses it by "
-            f"{1e3 * last.violation[best]:.3g} mm in total (RMS travel front {travel[0]:.3f} mm, "
-            f"rear {travel[1]:.3f} mm)", INFEASIBLE_STATUS)
+    return (
+        "",
+        f"no design meets --travel-limit {limit:g} m: the least-violating one (design "
+        f"{best + 1} of the final front, marked 'infeasible' in the files) misses it by "
+        f"{1e3 * last.violation[best]:.3g} mm in total (RMS travel front {travel[0]:.3f} mm, "
+        f"rear {travel[1]:.3f} mm)",
+        INFEASIBLE_STATUS,
+    )
 
 
 def _optimize(arguments) -> int:
@@ -427,27 +562,41 @@ def _optimize(arguments) -> int:
     paths = _paths(arguments)
     problem = _problem(arguments)
     _check_work(arguments, arguments.pop_size, len(problem.variables), len(problem.objectives))
-    _check_explicit_steps(arguments, problem.car.replace(  # the stiffest corner of the bounds
-        **dict(zip(problem.variables, problem.bounds[:, 1], strict=True))))
+    _check_explicit_steps(
+        arguments,
+        problem.car.replace(  # the stiffest corner of the bounds
+            **dict(zip(problem.variables, problem.bounds[:, 1], strict=True))
+        ),
+    )
     settings = _settings(arguments)
     constraint = None
     if arguments.travel_limit is not None:
-        constraint = (f"RMS travel_front and travel_rear <= {arguments.travel_limit!r} m "
-                      "(--travel-limit)")
+        constraint = (
+            f"RMS travel_front and travel_rear <= {arguments.travel_limit!r} m (--travel-limit)"
+        )
     run_files = results.RunFiles(
-        paths["--output"], paths["--json"], settings, problem.objectives, problem.variables,
-        extra={"units": dict(zip(problem.objectives, problem.units)),
-               "constraint": constraint,
-               "violation_unit": "m (total RMS travel above the limit; 0 = feasible)"},
-        constraint=constraint)
+        paths["--output"],
+        paths["--json"],
+        settings,
+        problem.objectives,
+        problem.variables,
+        extra={
+            "units": dict(zip(problem.objectives, problem.units)),
+            "constraint": constraint,
+            "violation_unit": "m (total RMS travel above the limit; 0 = feasible)",
+        },
+        constraint=constraint,
+    )
     owner = "suspension optimize --output " + str(arguments.output)
     with _lock(paths["--output"], owner), _lock(paths["--json"], owner):
         resume_from = None
         if arguments.resume:
             resume_from = _resume(run_files, paths, arguments.generations)
             if resume_from is not None and resume_from.number >= arguments.generations:
-                print(f"{paths['--json']}: the run is already complete "
-                      f"({resume_from.number} generations)")
+                print(
+                    f"{paths['--json']}: the run is already complete "
+                    f"({resume_from.number} generations)"
+                )
                 _, closing, status = _feasibility(problem, run_files.last)
                 if closing is not None:
                     print(closing)
@@ -460,8 +609,13 @@ def _optimize(arguments) -> int:
         if not arguments.no_progress:
             from tqdm import tqdm
 
-            progress = tqdm(total=arguments.generations, initial=run_files.generations,
-                            unit="gen", desc="NSGA-II", file=sys.stderr)
+            progress = tqdm(
+                total=arguments.generations,
+                initial=run_files.generations,
+                unit="gen",
+                desc="NSGA-II",
+                file=sys.stderr,
+            )
 
         def save(record) -> None:
             run_files.add(record)
@@ -470,16 +624,24 @@ def _optimize(arguments) -> int:
                 progress.set_postfix(front=len(record.F))
 
         try:
-            problem.optimize(arguments.pop_size, arguments.generations, arguments.seed,
-                             callback=save, crossover=arguments.crossover,
-                             mutation=arguments.mutation, resume_from=resume_from)
+            problem.optimize(
+                arguments.pop_size,
+                arguments.generations,
+                arguments.seed,
+                callback=save,
+                crossover=arguments.crossover,
+                mutation=arguments.mutation,
+                resume_from=resume_from,
+            )
         finally:
             if progress is not None:
                 progress.close()
     words, closing, status = _feasibility(problem, run_files.last)
     size = len(run_files.last.F)
-    print(f"wrote {arguments.output} and {paths['--json']} ({run_files.generations} generations, "
-          f"{size} design{'s' if size != 1 else ''} in the final front{words})")
+    print(
+        f"wrote {arguments.output} and {paths['--json']} ({run_files.generations} generations, "
+        f"{size} design{'s' if size != 1 else ''} in the final front{words})"
+    )
     if closing is not None:
         print(closing)
     return status
@@ -494,29 +656,57 @@ def _evaluate(arguments) -> int:
     car = _car(arguments)
     design = np.array([[arguments.k3, arguments.k4, arguments.c1, arguments.c2]])
     if arguments.method in ("rk45", "scipy"):
-        _check_explicit_steps(arguments, car.replace(k3=arguments.k3, k4=arguments.k4,
-                                                     c1=arguments.c1, c2=arguments.c2))
-    names = ("body_acceleration", "body_acceleration_wk", "travel_front", "travel_rear",
-             "tire_force_front", "tire_force_rear")
-    names += tuple(f"{name}{suffix}" for name in car.comfort_outputs if name not in names
-                   for suffix in ("", "_wk"))
+        _check_explicit_steps(
+            arguments,
+            car.replace(k3=arguments.k3, k4=arguments.k4, c1=arguments.c1, c2=arguments.c2),
+        )
+    names = (
+        "body_acceleration",
+        "body_acceleration_wk",
+        "travel_front",
+        "travel_rear",
+        "tire_force_front",
+        "tire_force_rear",
+    )
+    names += tuple(
+        f"{name}{suffix}"
+        for name in car.comfort_outputs
+        if name not in names
+        for suffix in ("", "_wk")
+    )
     units = car.vehicle().unit_of
-    values = objective_matrix(design, car, _road(arguments), arguments.velocity, names,
-                              method=arguments.method, duration=arguments.duration,
-                              dt=arguments.dt, parameters=tuple(DESIGN))[0]
+    values = objective_matrix(
+        design,
+        car,
+        _road(arguments),
+        arguments.velocity,
+        names,
+        method=arguments.method,
+        duration=arguments.duration,
+        dt=arguments.dt,
+        parameters=tuple(DESIGN),
+    )[0]
     if not np.all(np.isfinite(values)):
-        raise UserError(f"the responses of this design are not finite ({values.tolist()}): its "
-                        "parameters are outside what the model can compute")
-    print(f"design: k3 = {arguments.k3:g} N/m, k4 = {arguments.k4:g} N/m, "
-          f"c1 = {arguments.c1:g} N s/m, c2 = {arguments.c2:g} N s/m")
-    print(f"road: ISO 8608 class {arguments.roughness} at {arguments.velocity:g} m/s, "
-          f"method {arguments.method}")
+        raise UserError(
+            f"the responses of this design are not finite ({values.tolist()}): its "
+            "parameters are outside what the model can compute"
+        )
+    print(
+        f"design: k3 = {arguments.k3:g} N/m, k4 = {arguments.k4:g} N/m, "
+        f"c1 = {arguments.c1:g} N s/m, c2 = {arguments.c2:g} N s/m"
+    )
+    print(
+        f"road: ISO 8608 class {arguments.roughness} at {arguments.velocity:g} m/s, "
+        f"method {arguments.method}"
+    )
     print(f"{'RMS output':<24}{'value':>14}  unit")
     for name, value in zip(names, values):
         print(f"{name:<24}{value:>14.6g}  {units[name]}")
     weighted = values[names.index(f"{car.comfort_outputs[-1]}_wk")]  # at the seat if there is one
-    print(f"comfort (ISO 2631-1 Annex C, a_w = {weighted:.3f} m/s^2): "
-          f"{' / '.join(comfort_class(weighted))}")
+    print(
+        f"comfort (ISO 2631-1 Annex C, a_w = {weighted:.3f} m/s^2): "
+        f"{' / '.join(comfort_class(weighted))}"
+    )
     return 0
 
 
@@ -527,8 +717,10 @@ def _figure_format(path: Path) -> str:
     supported = FigureCanvasAgg(Figure()).get_supported_filetypes()
     extension = path.suffix[1:].lower()
     if extension not in supported:
-        raise UserError(f"--plot {str(path)!r}: the file name must end with one of "
-                        f"{', '.join('.' + name for name in sorted(supported))}, e.g. road.png")
+        raise UserError(
+            f"--plot {str(path)!r}: the file name must end with one of "
+            f"{', '.join('.' + name for name in sorted(supported))}, e.g. road.png"
+        )
     return extension
 
 
@@ -545,10 +737,12 @@ def _road_command(arguments) -> int:
     samples = arguments.length / arguments.step + 1
     if samples > ROAD_SAMPLES_LIMIT and not arguments.allow_large:
         count = f"{samples:,.0f}" if samples < 1e12 else f"{samples:.3g}"
-        raise UserError(f"--length {arguments.length:g} m at --step {arguments.step:g} m is "
-                        f"{count} samples (a CSV of about {samples * 31 / 1e6:.3g} MB), above "
-                        f"the limit of {ROAD_SAMPLES_LIMIT:,}; make it smaller, or write it "
-                        "anyway with --allow-large")
+        raise UserError(
+            f"--length {arguments.length:g} m at --step {arguments.step:g} m is "
+            f"{count} samples (a CSV of about {samples * 31 / 1e6:.3g} MB), above "
+            f"the limit of {ROAD_SAMPLES_LIMIT:,}; make it smaller, or write it "
+            "anyway with --allow-large"
+        )
     files.check_distinct({"--plot": arguments.plot, "--data": arguments.data})
     extension = _figure_format(arguments.plot)
     files.check_output(arguments.plot, "--plot")
@@ -559,9 +753,11 @@ def _road_command(arguments) -> int:
     ax.plot(x, 1000 * h, lw=0.8)
     ax.set_xlabel("distance x (m)")
     ax.set_ylabel("height (mm)")
-    ax.set_title(f"ISO 8608 class {arguments.roughness} road, wavelengths "
-                 f"{arguments.min_wavelength:g}-{arguments.max_wavelength:g} m, "
-                 f"RMS {1000 * road.rms_height:.2f} mm")
+    ax.set_title(
+        f"ISO 8608 class {arguments.roughness} road, wavelengths "
+        f"{arguments.min_wavelength:g}-{arguments.max_wavelength:g} m, "
+        f"RMS {1000 * road.rms_height:.2f} mm"
+    )
     fig.tight_layout()
     figure = io.BytesIO()
     try:
@@ -570,9 +766,12 @@ def _road_command(arguments) -> int:
         plt.close(fig)
     files.write_atomically(arguments.data, "\n".join(lines) + "\n", name="--data")
     files.write_atomically(arguments.plot, figure.getvalue(), name="--plot")
-    print(f"wrote {arguments.plot} and {arguments.data} ({x.size} points, "
-          f"RMS height {1000 * road.rms_height:.3f} mm)")
+    print(
+        f"wrote {arguments.plot} and {arguments.data} ({x.size} points, "
+        f"RMS height {1000 * road.rms_height:.3f} mm)"
+    )
     return 0
+
 
 COMMANDS = {"optimize": _optimize, "evaluate": _evaluate, "road": _road_command}
 
@@ -587,8 +786,11 @@ def main(argv: Sequence[str] | None = None) -> int:
         message = " ".join(str(error).split())  # one line
         parser.exit(2, f"suspension {arguments.command}: error: {message}\n")
     except MemoryError:
-        parser.exit(2, f"suspension {arguments.command}: error: out of memory; make the "
-                       "population, --duration / --dt or the road smaller\n")
+        parser.exit(
+            2,
+            f"suspension {arguments.command}: error: out of memory; make the "
+            "population, --duration / --dt or the road smaller\n",
+        )
     except KeyboardInterrupt:
         parser.exit(130, "interrupted; continue with --resume\n")
     return 0

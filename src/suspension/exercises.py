@@ -117,9 +117,7 @@ def exercise_notebook(solution: nbformat.NotebookNode) -> nbformat.NotebookNode:
         elif cell.cell_type == "markdown" and cell.source.startswith(SOLUTION_TITLE):
             _retitle(cell)
         elif cell.cell_type == "markdown" and BEGIN in cell.source:
-            cell.source = strip_solution(cell.source).replace(
-                "\n".join(STUB), "YOUR ANSWER HERE"
-            )
+            cell.source = strip_solution(cell.source).replace("\n".join(STUB), "YOUR ANSWER HERE")
     notebook.metadata.pop("widgets", None)
     return notebook
 
@@ -196,15 +194,27 @@ def main(argv: list[str] | None = None) -> int:
         prog="python -m suspension.exercises",
         description="Generate exercises/ from solutions/ (solution regions become stubs).",
     )
-    parser.add_argument("solutions", type=Path, nargs="?", default=Path("solutions"),
-                        help="folder of solution notebooks (default: solutions)")
-    parser.add_argument("exercises", type=Path, nargs="?", default=Path("exercises"),
-                        help="folder the exercise notebooks go to (default: exercises)")
+    parser.add_argument(
+        "solutions",
+        type=Path,
+        nargs="?",
+        default=Path("solutions"),
+        help="folder of solution notebooks (default: solutions)",
+    )
+    parser.add_argument(
+        "exercises",
+        type=Path,
+        nargs="?",
+        default=Path("exercises"),
+        help="folder the exercise notebooks go to (default: exercises)",
+    )
     parser.add_argument(
         "--check", action="store_true", help="only compare; exit 1 when exercises/ is stale"
     )
     parser.add_argument(
-        "--nbgrader", type=Path, metavar="COURSE",
+        "--nbgrader",
+        type=Path,
+        metavar="COURSE",
         help="write nbgrader source notebooks into COURSE/source/<chapter>/ instead",
     )
     arguments = parser.parse_args(argv)

@@ -49,8 +49,9 @@ def check_output(path: Path | str, name: str = "output") -> Path:
         if stat.S_ISDIR(mode):
             raise ValueError(f"{shown} is a folder; give a file name")
         if not stat.S_ISREG(mode):
-            raise ValueError(f"{shown} is not a regular file (a FIFO, device or socket); "
-                             "write to a regular file")
+            raise ValueError(
+                f"{shown} is not a regular file (a FIFO, device or socket); write to a regular file"
+            )
         if not os.access(target, os.W_OK):
             raise ValueError(f"{shown} is not writable")
     folder = target.parent
@@ -69,8 +70,10 @@ def check_distinct(paths: dict[str, Path | str]) -> None:
     for name, path in paths.items():
         target = resolve(path)
         if target in seen:
-            raise ValueError(f"{seen[target]} and {name} are the same file {str(target)!r}; "
-                             "give them different names")
+            raise ValueError(
+                f"{seen[target]} and {name} are the same file {str(target)!r}; "
+                "give them different names"
+            )
         seen[target] = name
 
 
@@ -96,8 +99,10 @@ def remove_stale_temporaries(folder: Path | str) -> list[Path]:
         return removed
     for entry in entries:
         match = _TEMPORARY.match(entry.name)
-        if match and int(match.group(1)) != os.getpid() and not _process_exists(
-            int(match.group(1))
+        if (
+            match
+            and int(match.group(1)) != os.getpid()
+            and not _process_exists(int(match.group(1)))
         ):
             try:
                 os.unlink(entry.path)
@@ -214,8 +219,10 @@ class RunLock:
                 os.close(descriptor)
                 if error.errno not in (errno.EWOULDBLOCK, errno.EACCES):
                     raise
-                raise ValueError(f"another run is writing these files: {self.holder()}; "
-                                 f"wait for it to finish (lock {str(self.path)!r})") from None
+                raise ValueError(
+                    f"another run is writing these files: {self.holder()}; "
+                    f"wait for it to finish (lock {str(self.path)!r})"
+                ) from None
             try:  # the holder may have removed the file between our open and our lock
                 same = os.fstat(descriptor).st_ino == os.stat(self.path).st_ino
             except FileNotFoundError:
@@ -223,8 +230,11 @@ class RunLock:
             if same:
                 break
             os.close(descriptor)
-        record = {"pid": os.getpid(), "started": time.strftime("%Y-%m-%d %H:%M:%S"),
-                  "owner": self.owner}
+        record = {
+            "pid": os.getpid(),
+            "started": time.strftime("%Y-%m-%d %H:%M:%S"),
+            "owner": self.owner,
+        }
         os.ftruncate(descriptor, 0)
         os.pwrite(descriptor, (json.dumps(record) + "\n").encode("utf-8"), 0)
         self._descriptor = descriptor

@@ -150,9 +150,7 @@ def _finish(entries, rhs, row_scale, order, batch) -> np.ndarray:
     if np.any(bad):
         n = len(order)
         zero = np.zeros(batch, dtype=solution.dtype)
-        full = np.stack(
-            [np.stack([entries.get((i, j), zero) for j in range(n)]) for i in range(n)]
-        )
+        full = np.stack([np.stack([entries.get((i, j), zero) for j in range(n)]) for i in range(n)])
         b = np.stack([np.broadcast_to(r, batch) for r in rhs])
         solution[:, bad] = _solve_with_pivoting(
             np.moveaxis(full, (0, 1), (-2, -1))[bad], np.moveaxis(b, 0, -1)[bad]
@@ -211,8 +209,11 @@ def _compact(array: np.ndarray) -> np.ndarray:
 
 def _solver_arrays(vehicle: LinearVehicle) -> _Arrays:
     arrays = {key: _compact(getattr(vehicle, key)) for key in MATRIX_NAMES}
-    pattern = (np.any(arrays["M"] != 0, axis=0) | np.any(arrays["K"] != 0, axis=0)
-               | np.any(arrays["C"] != 0, axis=0))
+    pattern = (
+        np.any(arrays["M"] != 0, axis=0)
+        | np.any(arrays["K"] != 0, axis=0)
+        | np.any(arrays["C"] != 0, axis=0)
+    )
     return _Arrays(**arrays, pattern=pattern, size=vehicle.size)
 
 

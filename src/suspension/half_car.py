@@ -192,8 +192,14 @@ class HalfCar(LinearModel):
         C = self._suspension_matrix(p["c1"], p["c2"], p["a"], p["b"])
         F = np.zeros((N, 4, 2))
         F[:, 2, 0], F[:, 3, 1] = p["k1"], p["k2"]
-        return {"M": M, "C": C, "K": K, "F": F, **self._outputs(p),
-                "input_offsets": np.stack([np.zeros(N), p["a"] + p["b"]], axis=1)}
+        return {
+            "M": M,
+            "C": C,
+            "K": K,
+            "F": F,
+            **self._outputs(p),
+            "input_offsets": np.stack([np.zeros(N), p["a"] + p["b"]], axis=1),
+        }
 
     @staticmethod
     def _suspension_matrix(front, rear, a, b) -> np.ndarray:

@@ -30,9 +30,9 @@ Math.* 6 (1980) 19-26.
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 from fractions import Fraction
-from typing import Callable
 
 import numpy as np
 
@@ -179,8 +179,15 @@ def _dormand_prince() -> ButcherTableau:
     # Fifth-order weights; the seventh stage is f(t + h, y_new), used only for the error
     # estimate and dense output, and re-used as the first stage of the next step (FSAL).
     B = [F(35, 384), 0, F(500, 1113), F(125, 192), F(-2187, 6784), F(11, 84), 0]
-    B_hat = [F(5179, 57600), 0, F(7571, 16695), F(393, 640), F(-92097, 339200), F(187, 2100),
-             F(1, 40)]
+    B_hat = [
+        F(5179, 57600),
+        0,
+        F(7571, 16695),
+        F(393, 640),
+        F(-92097, 339200),
+        F(187, 2100),
+        F(1, 40),
+    ]
     A = [
         [0, 0, 0, 0, 0, 0, 0],
         [F(1, 5), 0, 0, 0, 0, 0, 0],
@@ -196,9 +203,15 @@ def _dormand_prince() -> ButcherTableau:
     #                           + theta^2 (1 - theta)^2 r5,
     # with r2 = h B.K, r3 = h k1 - r2, r4 = 2 r2 - h k1 - h k7 and r5 = h D.K. Expanding in
     # powers of theta gives the columns of P (coefficients of theta, theta^2, theta^3, theta^4).
-    D = [F(-12715105075, 11282082432), 0, F(87487479700, 32700410799),
-         F(-10690763975, 1880347072), F(701980252875, 199316789632),
-         F(-1453857185, 822651844), F(69997945, 29380423)]
+    D = [
+        F(-12715105075, 11282082432),
+        0,
+        F(87487479700, 32700410799),
+        F(-10690763975, 1880347072),
+        F(701980252875, 199316789632),
+        F(-1453857185, 822651844),
+        F(69997945, 29380423),
+    ]
     first = [1, 0, 0, 0, 0, 0, 0]
     last = [0, 0, 0, 0, 0, 0, 1]
     P = [
@@ -657,8 +670,7 @@ def solve_rk45(
             y_new, K = rk_step(counted, t, y, f, h, tableau)
             norm = error_norm(error_estimate(K, h, tableau), y, y_new, rtol, atol)
             if callback is not None:
-                callback(Attempt(t=t, h=h, y=y, y_new=y_new, error_norm=norm,
-                                 accepted=norm <= 1.0))
+                callback(Attempt(t=t, h=h, y=y, y_new=y_new, error_norm=norm, accepted=norm <= 1.0))
             if norm <= 1.0:
                 factor = step_factor(norm, tableau.error_order)
                 h_abs = h * (min(1.0, factor) if rejected else factor)  # no growth after a reject
@@ -683,8 +695,15 @@ def solve_rk45(
 
     times = np.concatenate(out_t) if out_t else np.empty(0)
     states = np.concatenate(out_y) if out_y else np.empty((0, y.size))
-    return _frozen_solution(times, states, counted.calls, len(steps), n_rejected, steps,
-                            "rk45" if tableau is DORMAND_PRINCE else tableau.name)
+    return _frozen_solution(
+        times,
+        states,
+        counted.calls,
+        len(steps),
+        n_rejected,
+        steps,
+        "rk45" if tableau is DORMAND_PRINCE else tableau.name,
+    )
 
 
 def _check_adaptive_tableau(tableau, dense: bool) -> None:
@@ -697,9 +716,7 @@ def _check_adaptive_tableau(tableau, dense: bool) -> None:
             "which an adaptive step needs"
         )
     if dense and tableau.P is None:
-        raise ValueError(
-            f"tableau {tableau.name!r} has no dense output (P), which t_eval needs"
-        )
+        raise ValueError(f"tableau {tableau.name!r} has no dense output (P), which t_eval needs")
 
 
 # --------------------------------------------------------------------------------------------
@@ -731,8 +748,11 @@ def _batch_initial_step(rhs, t0, y0, f0, t_bound, error_order, rtol, atol, max_s
     d2 = np.sqrt(np.mean(((f1 - f0) / scale) ** 2, axis=1)) / h0
     largest = np.maximum(d1, d2)
     tiny = largest <= 1e-15
-    h1 = np.where(tiny, max(1e-6, h0 * 1e-3),
-                  (0.01 / np.where(tiny, 1.0, largest)) ** (1.0 / (error_order + 1)))
+    h1 = np.where(
+        tiny,
+        max(1e-6, h0 * 1e-3),
+        (0.01 / np.where(tiny, 1.0, largest)) ** (1.0 / (error_order + 1)),
+    )
     return float(min(100.0 * h0, h1.min(), interval, max_step))
 
 
@@ -800,8 +820,7 @@ def solve_rk45_batch(
     atol = check.finite_array("atol", atol)
     if atol.shape not in ((), y.shape[1:]) or np.any(atol < 0.0):
         raise ValueError(
-            f"atol must be a non-negative number or an array of shape {y.shape[1:]}, "
-            f"got {atol!r}"
+            f"atol must be a non-negative number or an array of shape {y.shape[1:]}, got {atol!r}"
         )
     if max_step != np.inf:
         max_step = check.positive("max_step", max_step, "s")
@@ -823,9 +842,7 @@ def solve_rk45_batch(
         if calls == 1:  # checked once: the shape cannot change from call to call
             value = np.asarray(value, dtype=float)
             if value.shape != Y.shape:
-                raise ValueError(
-                    f"fun(t, Y) must return shape {Y.shape} like Y, got {value.shape}"
-                )
+                raise ValueError(f"fun(t, Y) must return shape {Y.shape} like Y, got {value.shape}")
         return value + G
 
     first_inputs = np.asarray(inputs(t0, 0.0), dtype=float)
@@ -839,7 +856,14 @@ def solve_rk45_batch(
     f = rhs(t0, y, first_inputs[0])
     h_abs = _batch_initial_step(
         lambda t, Y: rhs(t, Y, inputs(t, 0.0)[0]),
-        t0, y, f, t1, tableau.error_order, rtol, atol, max_step,
+        t0,
+        y,
+        f,
+        t1,
+        tableau.error_order,
+        rtol,
+        atol,
+        max_step,
     )
     t = t0
     out_t: list = [] if t_eval is not None else [np.array([t0])]
@@ -891,8 +915,9 @@ def solve_rk45_batch(
 
     times = np.concatenate(out_t) if out_t else np.empty(0)
     states = np.concatenate(out_y) if out_y else np.empty((0,) + y.shape)
-    return _frozen_solution(times, np.swapaxes(states, 0, 1), calls, len(steps), n_rejected,
-                            steps, "rk45")
+    return _frozen_solution(
+        times, np.swapaxes(states, 0, 1), calls, len(steps), n_rejected, steps, "rk45"
+    )
 
 
 def _batch_step(fun, t, y, f, h, hA, C, G, K, flat_K):

@@ -807,10 +807,7 @@ def cross_one_point(
 
 
 def one_point_crossover(
-    parents_a: np.ndarray,
-    parents_b: np.ndarray,
-    rng: np.random.Generator,
-    probability: float = 0.9,
+    parents_a: np.ndarray, parents_b: np.ndarray, rng: np.random.Generator, probability: float = 0.9
 ) -> tuple[np.ndarray, np.ndarray]:
     """One-point crossover with a random cut, applied to each mating with ``probability``.
 
@@ -872,12 +869,7 @@ def sbx_spread_factor(beta: np.ndarray, eta: float, u: np.ndarray) -> np.ndarray
 
 
 def sbx_children(
-    y1: np.ndarray,
-    y2: np.ndarray,
-    lower: np.ndarray,
-    upper: np.ndarray,
-    eta: float,
-    u: np.ndarray,
+    y1: np.ndarray, y2: np.ndarray, lower: np.ndarray, upper: np.ndarray, eta: float, u: np.ndarray
 ) -> tuple[np.ndarray, np.ndarray]:
     """The two SBX children of parent values ``y1 < y2`` inside ``[lower, upper]``.
 
@@ -1441,7 +1433,7 @@ class Generation:
     F: np.ndarray
     violation: np.ndarray | None = None
     n_evaluations: int | None = None
-    checkpoint: "Checkpoint | None" = None
+    checkpoint: Checkpoint | None = None
 
     def __post_init__(self) -> None:
         if self.violation is None:
@@ -1492,7 +1484,7 @@ class Checkpoint:
         }
 
     @classmethod
-    def from_dict(cls, data: dict) -> "Checkpoint":
+    def from_dict(cls, data: dict) -> Checkpoint:
         """The inverse of :meth:`to_dict`; ``ValueError`` when ``data`` is not a checkpoint."""
         try:
             crowding = np.array([np.inf if c is None else c for c in data["crowding"]], dtype=float)
@@ -1768,9 +1760,16 @@ def nsga2(
         n_obj = F.shape[1]
     while True:
         if number > (resume_from.number if resume_from is not None else 0):
-            checkpoint = Checkpoint(number, n_evaluations, _readonly(X), _readonly(F),
-                                    _readonly(V), _readonly(rank), _readonly(crowding),
-                                    rng.bit_generator.state)
+            checkpoint = Checkpoint(
+                number,
+                n_evaluations,
+                _readonly(X),
+                _readonly(F),
+                _readonly(V),
+                _readonly(rank),
+                _readonly(crowding),
+                rng.bit_generator.state,
+            )
             record = _record(number, n_evaluations, X, F, V, rank, checkpoint)
             history.append(record)
         else:  # just resumed: this generation was recorded by the interrupted run
@@ -1840,9 +1839,16 @@ def _restore(checkpoint: Checkpoint, rng, bounds, pop_size, constraints):
     n_con = None
     if constraints is not None:
         n_con = _evaluate(constraints, X[:1], "constraints", None).shape[1]
-    return (X, F, np.array(checkpoint.violation, dtype=float),
-            np.array(checkpoint.rank, dtype=int), np.array(checkpoint.crowding, dtype=float),
-            checkpoint.number, checkpoint.n_evaluations, n_con)
+    return (
+        X,
+        F,
+        np.array(checkpoint.violation, dtype=float),
+        np.array(checkpoint.rank, dtype=int),
+        np.array(checkpoint.crowding, dtype=float),
+        checkpoint.number,
+        checkpoint.n_evaluations,
+        n_con,
+    )
 
 
 def cross(

@@ -121,7 +121,9 @@ class SuspensionProblem:
         as_model(self.car)
         available = available_objectives(self.car.vehicle())
         object.__setattr__(self, "objectives", check_objectives(self.objectives, available))
-        object.__setattr__(self, "variables", check_parameters(self.car, self.variables, "variables"))
+        object.__setattr__(
+            self, "variables", check_parameters(self.car, self.variables, "variables")
+        )
         velocity = check.velocity(self.velocity, getattr(self.road, "velocity", None))
         object.__setattr__(self, "velocity", velocity)
         bounds = default_bounds(self.car, self.variables) if self.bounds is None else self.bounds
@@ -158,12 +160,21 @@ class SuspensionProblem:
                 f"X must be an (N, {len(self.variables)}) array of {list(self.variables)} rows, "
                 f"got shape {X.shape}"
             )
-        return objective_matrix(X, self.car, self.road, velocity=self.velocity, objectives=names,
-                                method=self.method, duration=self.duration, dt=self.dt,
-                                start=self.start, parameters=self.variables)
+        return objective_matrix(
+            X,
+            self.car,
+            self.road,
+            velocity=self.velocity,
+            objectives=names,
+            method=self.method,
+            duration=self.duration,
+            dt=self.dt,
+            start=self.start,
+            parameters=self.variables,
+        )
 
     def evaluate(self, X) -> np.ndarray:
-        """Objective matrix (N, n_obj) of designs ``X`` (N, n_var), in the units of :attr:`units`."""
+        """Objective matrix (N, n_obj) of designs ``X`` (N, n_var), in :attr:`units`."""
         return self._rms(X, self.objectives)
 
     def constraints(self, X) -> np.ndarray:
@@ -172,15 +183,29 @@ class SuspensionProblem:
             raise ValueError("this problem has no travel_limit, hence no constraints")
         return self._rms(X, ("travel_front", "travel_rear")) - self.travel_limit
 
-    def optimize(self, pop_size: int = 100, generations: int = 100, seed: int = 0,
-                 callback: Callable | None = None, **options) -> NSGA2Result:
+    def optimize(
+        self,
+        pop_size: int = 100,
+        generations: int = 100,
+        seed: int = 0,
+        callback: Callable | None = None,
+        **options,
+    ) -> NSGA2Result:
         """Run :func:`nsga2` on this problem (the paper's population 100, 100 generations).
 
         ``options`` go to :func:`nsga2` (crossover, mutation, their parameters, ...).
         """
         constraints = self.constraints if self.travel_limit is not None else None
-        return nsga2(self.evaluate, self.bounds, pop_size, generations, seed,
-                     constraints=constraints, callback=callback, **options)
+        return nsga2(
+            self.evaluate,
+            self.bounds,
+            pop_size,
+            generations,
+            seed,
+            constraints=constraints,
+            callback=callback,
+            **options,
+        )
 
 
 def knee_point(F) -> int:

@@ -46,9 +46,18 @@ INFEASIBLE = "# infeasible: violation "
 RUN = "# run "
 
 __all__ = [
-    "FORMAT_VERSION", "Generation", "RunFiles", "checkpoint_path",
-    "format_generation", "format_json", "format_text", "generation_json", "read_json",
-    "read_text", "run_id", "write_atomically",
+    "FORMAT_VERSION",
+    "Generation",
+    "RunFiles",
+    "checkpoint_path",
+    "format_generation",
+    "format_json",
+    "format_text",
+    "generation_json",
+    "read_json",
+    "read_text",
+    "run_id",
+    "write_atomically",
 ]
 
 
@@ -101,8 +110,10 @@ def format_header(
         " per solution of the first front",
     ]
     if constraint is not None:
-        lines.append(f"# constraint: {constraint}; a design that breaks it is followed by a line "
-                     f"'{INFEASIBLE}V' (V its total violation)")
+        lines.append(
+            f"# constraint: {constraint}; a design that breaks it is followed by a line "
+            f"'{INFEASIBLE}V' (V its total violation)"
+        )
     if run is not None:
         lines.append(f"{RUN}{run}")
     return "\n".join(lines) + "\n"
@@ -156,8 +167,9 @@ def read_text(path: Path | str) -> tuple[list[Generation], list[str], list[str]]
         if generation is None:
             return
         if len(rows) != 2 * expected:
-            raise fail(f"generation {generation} announces {expected} solutions, "
-                       f"found {len(rows) // 2}")
+            raise fail(
+                f"generation {generation} announces {expected} solutions, found {len(rows) // 2}"
+            )
         F = np.array(rows[0::2], dtype=float).reshape(expected, len(objective_names))
         X = np.array(rows[1::2], dtype=float).reshape(expected, len(variable_names))
         fronts.append(Generation(generation, X, F, np.array(violations, dtype=float)))
@@ -171,7 +183,7 @@ def read_text(path: Path | str) -> tuple[list[Generation], list[str], list[str]]
             if generation is None or len(rows) % 2 or not rows or len(violations) * 2 != len(rows):
                 raise fail("an '# infeasible' line that does not follow a design line")
             try:
-                violations[-1] = float(line[len(INFEASIBLE):])
+                violations[-1] = float(line[len(INFEASIBLE) :])
             except ValueError:
                 raise fail(f"cannot read the violation in {line!r}") from None
         elif line.startswith("#") or not line.strip():
@@ -220,25 +232,32 @@ def _to_json(value):
 
 def generation_json(front: Generation) -> str:
     """One generation of the JSON record, encoded (one line, with its newline)."""
-    item = {"generation": int(front.number),
-            "n_evaluations": None if front.n_evaluations is None else int(front.n_evaluations),
-            "X": np.asarray(front.X).tolist(), "F": np.asarray(front.F).tolist(),
-            "violation": np.asarray(front.violation).tolist()}
+    item = {
+        "generation": int(front.number),
+        "n_evaluations": None if front.n_evaluations is None else int(front.n_evaluations),
+        "X": np.asarray(front.X).tolist(),
+        "F": np.asarray(front.F).tolist(),
+        "violation": np.asarray(front.violation).tolist(),
+    }
     return json.dumps(item, allow_nan=False) + "\n"
 
 
 def json_header(settings: dict, extra: dict | None = None) -> str:
     """The first line of the JSON record: format version, settings, run id and ``extra``."""
-    record = {"format_version": FORMAT_VERSION, "run": run_id(settings),
-              "settings": _to_json(settings)}
+    record = {
+        "format_version": FORMAT_VERSION,
+        "run": run_id(settings),
+        "settings": _to_json(settings),
+    }
     for key, value in _to_json(extra or {}).items():
         if key not in ("generations", "checkpoint"):
             record.setdefault(key, value)
     return json.dumps(record, allow_nan=False) + "\n"
 
 
-def format_json(settings: dict, fronts: Sequence[Generation | str],
-                extra: dict | None = None) -> str:
+def format_json(
+    settings: dict, fronts: Sequence[Generation | str], extra: dict | None = None
+) -> str:
     """The whole JSON record of a run: the header line, then one line per generation.
 
     An item of ``fronts`` may also be the text :func:`generation_json` made of it before.
@@ -264,13 +283,15 @@ def _array(path, item: dict, key: str, rows: int | None = None, ndim: int = 2) -
     except KeyError:
         raise _fail(path, f"a generation has no {key!r}") from None
     except (TypeError, ValueError):
-        raise _fail(path, f"{key!r} of generation {item.get('generation')!r} is not a "
-                          "table of numbers") from None
+        raise _fail(
+            path, f"{key!r} of generation {item.get('generation')!r} is not a table of numbers"
+        ) from None
     if array.size == 0:
         array = array.reshape((0,) * ndim if ndim == 1 else (0, 0))
     if array.ndim != ndim or (rows is not None and array.shape[0] != rows):
-        raise _fail(path, f"{key!r} of generation {item.get('generation')!r} has shape "
-                          f"{array.shape}")
+        raise _fail(
+            path, f"{key!r} of generation {item.get('generation')!r} has shape {array.shape}"
+        )
     return array
 
 
@@ -285,8 +306,13 @@ def _generation(path, line: str, number: int) -> Generation:
     X = _array(path, item, "X", rows=F.shape[0])
     violation = _array(path, item, "violation", rows=F.shape[0], ndim=1)
     n_evaluations = item.get("n_evaluations")
-    return Generation(item["generation"], X, F, violation,
-                      n_evaluations if isinstance(n_evaluations, int) else None)
+    return Generation(
+        item["generation"],
+        X,
+        F,
+        violation,
+        n_evaluations if isinstance(n_evaluations, int) else None,
+    )
 
 
 def _header(path, line: str) -> dict:
@@ -297,8 +323,9 @@ def _header(path, line: str) -> dict:
     if not isinstance(record, dict):
         raise _fail(path, f"its first line holds a {type(record).__name__}, not an object")
     if record.get("format_version") != FORMAT_VERSION:
-        raise _fail(path, f"format_version must be {FORMAT_VERSION}, "
-                          f"got {record.get('format_version')!r}")
+        raise _fail(
+            path, f"format_version must be {FORMAT_VERSION}, got {record.get('format_version')!r}"
+        )
     if not isinstance(record.get("settings"), dict) or not isinstance(record.get("run"), str):
         raise _fail(path, "its first line has no 'settings' object or 'run' id")
     return record
@@ -337,8 +364,9 @@ def read_json(path: Path | str, complete_only: bool = True) -> dict:
     body, tail = lines[1:-1], lines[-1]  # a complete file ends with a newline: tail == ""
     if tail and not complete_only:
         body.append(tail)
-    record["generations"] = [_generation(path, line, number)
-                             for number, line in enumerate(body, start=2)]
+    record["generations"] = [
+        _generation(path, line, number) for number, line in enumerate(body, start=2)
+    ]
     check = checkpoint_path(path)
     record["checkpoint"] = read_checkpoint(check)["checkpoint"] if check.exists() else None
     return record
@@ -354,25 +382,35 @@ def read_checkpoint(path: Path | str) -> dict:
         record = json.loads(_read(path))
     except json.JSONDecodeError as error:
         raise ValueError(f"{path} is not a checkpoint file: {error}") from None
-    keys = {"format_version": int, "run": str, "generation": int, "text_bytes": int,
-            "json_bytes": int, "checkpoint": dict}
+    keys = {
+        "format_version": int,
+        "run": str,
+        "generation": int,
+        "text_bytes": int,
+        "json_bytes": int,
+        "checkpoint": dict,
+    }
     if not isinstance(record, dict) or any(
         not isinstance(record.get(key), kind) for key, kind in keys.items()
     ):
         raise ValueError(f"{path} is not a checkpoint file: it needs the entries {list(keys)}")
     state = record["checkpoint"].get("rng_state")
-    if not (isinstance(state, dict) and isinstance(state.get("state"), dict)
-            and isinstance(state.get("bit_generator"), str)):
-        raise ValueError(f"{path} is not a checkpoint file: its random generator state is "
-                         "damaged")
+    if not (
+        isinstance(state, dict)
+        and isinstance(state.get("state"), dict)
+        and isinstance(state.get("bit_generator"), str)
+    ):
+        raise ValueError(f"{path} is not a checkpoint file: its random generator state is damaged")
     try:
         np.random.default_rng().bit_generator.state = state  # rejects a damaged state
         checkpoint = Checkpoint.from_dict(record["checkpoint"])
     except (KeyError, TypeError, ValueError, AttributeError) as error:
         raise ValueError(f"{path} is not a checkpoint file: {error!r}") from None
     if checkpoint.number != record["generation"]:
-        raise ValueError(f"{path}: the checkpoint is of generation {checkpoint.number}, "
-                         f"the file says {record['generation']}")
+        raise ValueError(
+            f"{path}: the checkpoint is of generation {checkpoint.number}, "
+            f"the file says {record['generation']}"
+        )
     return record
 
 
@@ -393,16 +431,29 @@ class RunFiles:
         The constraint in words, for the text file's header.
     """
 
-    def __init__(self, text_path, json_path, settings, objective_names, variable_names,
-                 extra=None, constraint=None):
+    def __init__(
+        self,
+        text_path,
+        json_path,
+        settings,
+        objective_names,
+        variable_names,
+        extra=None,
+        constraint=None,
+    ):
         self.text_path, self.json_path = Path(text_path), Path(json_path)
         self.checkpoint_path = checkpoint_path(self.json_path)
         self.settings = settings
         self.run = run_id(settings)
         self.text_header = format_header(objective_names, variable_names, constraint, self.run)
         self.json_header = json_header(
-            settings, {"objective_names": list(objective_names),
-                       "variable_names": list(variable_names), **(extra or {})})
+            settings,
+            {
+                "objective_names": list(objective_names),
+                "variable_names": list(variable_names),
+                **(extra or {}),
+            },
+        )
         self.text_bytes = self.json_bytes = 0
         self.generations = 0
         self.last: Generation | None = None
@@ -425,23 +476,31 @@ class RunFiles:
             if record["run"] == self.run and not record["generations"]:
                 self.start()  # stopped before generation 1 was recorded: nothing to continue
                 return None
-            raise ValueError(f"{self.checkpoint_path} is missing: there is no checkpoint to "
-                             "continue from (start again without --resume)")
+            raise ValueError(
+                f"{self.checkpoint_path} is missing: there is no checkpoint to "
+                "continue from (start again without --resume)"
+            )
         stored = read_checkpoint(self.checkpoint_path)
         if stored["run"] != self.run:
-            raise ValueError(f"{self.checkpoint_path} belongs to another run (id {stored['run']},"
-                             f" this run's is {self.run})")
+            raise ValueError(
+                f"{self.checkpoint_path} belongs to another run (id {stored['run']},"
+                f" this run's is {self.run})"
+            )
         record = read_json(self.json_path)
         if record["run"] != self.run:
             raise ValueError(f"{self.json_path} belongs to another run")
         if len(record["generations"]) < stored["generation"]:
-            raise ValueError(f"{self.json_path} holds {len(record['generations'])} generations, "
-                             f"fewer than the checkpoint's {stored['generation']}: it is damaged")
+            raise ValueError(
+                f"{self.json_path} holds {len(record['generations'])} generations, "
+                f"fewer than the checkpoint's {stored['generation']}: it is damaged"
+            )
         text = self.text_path.read_bytes() if self.text_path.exists() else b""
         header = self.text_header.encode("utf-8")
         if not text.startswith(header) or len(text) < stored["text_bytes"]:
-            raise ValueError(f"{self.text_path} is not the text file of this run (or is cut "
-                             "short); start again without --resume, with --force")
+            raise ValueError(
+                f"{self.text_path} is not the text file of this run (or is cut "
+                "short); start again without --resume, with --force"
+            )
         files.truncate(self.text_path, stored["text_bytes"])
         files.truncate(self.json_path, stored["json_bytes"])
         self.text_bytes, self.json_bytes = stored["text_bytes"], stored["json_bytes"]
@@ -459,8 +518,17 @@ class RunFiles:
         self.json_bytes += len(line)
         self.generations, self.last = generation.number, generation
         if generation.checkpoint is not None:
-            stored = {"format_version": FORMAT_VERSION, "run": self.run,
-                      "generation": generation.number, "text_bytes": self.text_bytes,
-                      "json_bytes": self.json_bytes, "checkpoint": generation.checkpoint.to_dict()}
-            files.write_atomically(self.checkpoint_path, json.dumps(stored, allow_nan=False),
-                                   name="checkpoint", sync_folder=False)
+            stored = {
+                "format_version": FORMAT_VERSION,
+                "run": self.run,
+                "generation": generation.number,
+                "text_bytes": self.text_bytes,
+                "json_bytes": self.json_bytes,
+                "checkpoint": generation.checkpoint.to_dict(),
+            }
+            files.write_atomically(
+                self.checkpoint_path,
+                json.dumps(stored, allow_nan=False),
+                name="checkpoint",
+                sync_folder=False,
+            )

@@ -9,8 +9,10 @@ with wavenumbers ``n_i`` in cycles/m (the reciprocal of the wavelength), amplitu
 and phases ``phi_i`` in rad; the exception is :class:`BumpRoad`, a single (1 - cos) bump on a
 flat road. Every road honours one interface, :class:`Road`: ``height(x)`` at distances,
 ``at_time(t, velocity, delay)`` under a tyre, and -- where the road is a sum of harmonics --
-``complex_amplitudes()`` for the exact frequency-domain solution (:class:`HarmonicProfile`). A car driving at speed ``v`` meets the wavenumber ``n`` at the temporal frequency
-``f = n v`` (Hz). The front tyre is at ``x = v t`` at time ``t``; the rear
+``complex_amplitudes()`` for the exact frequency-domain solution (:class:`HarmonicProfile`).
+
+A car driving at speed ``v`` meets the wavenumber ``n`` at the temporal frequency ``f = n v``
+(Hz). The front tyre is at ``x = v t`` at time ``t``; the rear
 tyre, a wheelbase ``L`` behind, meets the same heights ``L / v`` seconds later.
 
 Random roads follow ISO 8608:2016 (*Mechanical vibration — Road surface profiles — Reporting of
@@ -319,7 +321,7 @@ class HarmonicRoad:
         return self.wavenumbers.size
 
     @property
-    def harmonics(self) -> "HarmonicRoad":
+    def harmonics(self) -> HarmonicRoad:
         """This road itself (so that a :class:`RandomRoad` and a HarmonicRoad read alike)."""
         return self
 
@@ -490,8 +492,8 @@ class RandomRoad:
             )
         if count > _MAX_HARMONICS:
             raise ValueError(
-                f"length / min_wavelength gives {float(count):.3g} harmonics, more than the {_MAX_HARMONICS} "
-                "allowed; shorten the road or raise min_wavelength"
+                f"length / min_wavelength gives {float(count):.3g} harmonics, more than the "
+                f"{_MAX_HARMONICS} allowed; shorten the road or raise min_wavelength"
             )
         delta_n = 1.0 / length
         wavenumbers = np.arange(first, last + 1) * delta_n
@@ -512,7 +514,7 @@ class RandomRoad:
         ):
             object.__setattr__(self, name, value)
 
-    def replace(self, **changes) -> "RandomRoad":
+    def replace(self, **changes) -> RandomRoad:
         """A copy with some parameters changed, e.g. ``road.replace(seed=2)``."""
         return dataclasses.replace(self, **changes)
 

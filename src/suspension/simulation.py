@@ -220,10 +220,21 @@ def _batch_rk45_states(A, B, road_forcing, t, rtol, atol, max_step=np.inf):
     def state_part(time, x):
         return np.matmul(x[:, None, :], A_T)[:, 0]
 
-    solution = solve_rk45_batch(state_part, (t[0], t[-1]), np.zeros((N, n)), t_eval=t,
-                                rtol=rtol, atol=atol, max_step=max_step, forcing=road_forcing)
-    cost = {"nfev": solution.nfev * N, "n_accepted": solution.n_accepted * N,
-            "n_rejected": solution.n_rejected * N}
+    solution = solve_rk45_batch(
+        state_part,
+        (t[0], t[-1]),
+        np.zeros((N, n)),
+        t_eval=t,
+        rtol=rtol,
+        atol=atol,
+        max_step=max_step,
+        forcing=road_forcing,
+    )
+    cost = {
+        "nfev": solution.nfev * N,
+        "n_accepted": solution.n_accepted * N,
+        "n_rejected": solution.n_rejected * N,
+    }
     return np.array(solution.y), cost
 
 
@@ -252,15 +263,18 @@ class _RoadForcing:
         self.nodes, self.index = np.unique(np.asarray(nodes, dtype=float), return_inverse=True)
         dopri = np.array([0.2, 0.3, 0.8, 8.0 / 9.0, 1.0])
         self.dopri_nodes = self.nodes.shape == dopri.shape and bool(
-            np.all(np.abs(self.nodes - dopri) <= 1e-15))
+            np.all(np.abs(self.nodes - dopri) <= 1e-15)
+        )
         self.heights = heights
         harmonics = getattr(road, "harmonics", road)
-        self.harmonic = all(hasattr(harmonics, name)
-                            for name in ("wavenumbers", "amplitudes", "phases"))
+        self.harmonic = all(
+            hasattr(harmonics, name) for name in ("wavenumbers", "amplitudes", "phases")
+        )
         if self.harmonic:
             self.omega = 2.0 * np.pi * np.asarray(harmonics.wavenumbers, dtype=float) * velocity
-            self.phase = (np.asarray(harmonics.phases, dtype=float)[None, :]
-                          - np.multiply.outer(np.asarray(delays, dtype=float), self.omega))
+            self.phase = np.asarray(harmonics.phases, dtype=float)[None, :] - np.multiply.outer(
+                np.asarray(delays, dtype=float), self.omega
+            )
             self.amplitude = np.asarray(harmonics.amplitudes, dtype=float)
             self.j_omega = 1j * self.omega
         self.t = None
@@ -275,8 +289,11 @@ class _RoadForcing:
         if not self.harmonic:
             return self._times_B(self.heights(t + self.nodes * h))
         if t != self.t:
-            advanced = (self.last_h is not None and self.advances < self.RESYNC
-                        and abs(t - self.t - self.last_h) <= 1e-12 * max(1.0, abs(t)))
+            advanced = (
+                self.last_h is not None
+                and self.advances < self.RESYNC
+                and abs(t - self.t - self.last_h) <= 1e-12 * max(1.0, abs(t))
+            )
             if advanced:  # rotate by omega * (the step just taken): the node c = 1
                 self.phasors = self.phasors * self.last_rotations[-1][:, None]
                 self.t, self.advances = t, self.advances + 1
@@ -325,15 +342,22 @@ def _integrate_states(method, A, B, heights, t, rtol, atol, max_step=np.inf):
             return Ai @ x + Bi @ road_i(np.array([time]))[0]
 
         if method == "rk45":
-            solution = solve_rk45(rhs, (t[0], t[-1]), np.zeros(n), t_eval=t, rtol=rtol, atol=atol,
-                                  max_step=max_step)
+            solution = solve_rk45(
+                rhs, (t[0], t[-1]), np.zeros(n), t_eval=t, rtol=rtol, atol=atol, max_step=max_step
+            )
             states[i] = solution.y
             cost["nfev"] += solution.nfev
             cost["n_accepted"] += solution.n_accepted
             cost["n_rejected"] += solution.n_rejected
         else:
             solution = scipy.integrate.solve_ivp(
-                rhs, (t[0], t[-1]), np.zeros(n), method="RK45", t_eval=t, rtol=rtol, atol=atol,
+                rhs,
+                (t[0], t[-1]),
+                np.zeros(n),
+                method="RK45",
+                t_eval=t,
+                rtol=rtol,
+                atol=atol,
                 max_step=max_step,
             )
             if not solution.success:

@@ -105,10 +105,24 @@ class LinearVehicle:
     def __post_init__(self) -> None:
         for key in MATRIX_NAMES + ("designs", "input_offsets"):
             object.__setattr__(self, key, _frozen(getattr(self, key)))
-        N, n, m, p = self.designs.shape[0], len(self.coordinates), len(self.inputs), len(self.outputs)
-        shapes = {"M": (N, n, n), "C": (N, n, n), "K": (N, n, n), "F": (N, n, m),
-                  "S0": (N, p, n), "S1": (N, p, n), "S2": (N, p, n), "D": (N, p, m),
-                  "input_offsets": (N, m), "designs": (N, len(self.parameters))}
+        N, n, m, p = (
+            self.designs.shape[0],
+            len(self.coordinates),
+            len(self.inputs),
+            len(self.outputs),
+        )
+        shapes = {
+            "M": (N, n, n),
+            "C": (N, n, n),
+            "K": (N, n, n),
+            "F": (N, n, m),
+            "S0": (N, p, n),
+            "S1": (N, p, n),
+            "S2": (N, p, n),
+            "D": (N, p, m),
+            "input_offsets": (N, m),
+            "designs": (N, len(self.parameters)),
+        }
         for key, shape in shapes.items():
             if getattr(self, key).shape != shape:
                 raise ValueError(
@@ -182,13 +196,29 @@ class LinearVehicle:
         if not 0 <= design < self.size:
             raise ValueError(f"design must be an index 0..{self.size - 1}, got {design!r}")
         A, B, C_out, D_out = self.state_space_arrays()
-        return StateSpace(A=A[design], B=B[design], C=C_out[design], D=D_out[design],
-                          states=self.states, inputs=self.inputs, outputs=self.outputs)
+        return StateSpace(
+            A=A[design],
+            B=B[design],
+            C=C_out[design],
+            D=D_out[design],
+            states=self.states,
+            inputs=self.inputs,
+            outputs=self.outputs,
+        )
 
     def to_json(self) -> dict:
         """The description as plain lists, numbers and strings (``json.dumps`` accepts it)."""
-        out = {key: list(getattr(self, key)) for key in
-               ("coordinates", "inputs", "outputs", "units", "comfort_outputs", "parameters")}
+        out = {
+            key: list(getattr(self, key))
+            for key in (
+                "coordinates",
+                "inputs",
+                "outputs",
+                "units",
+                "comfort_outputs",
+                "parameters",
+            )
+        }
         out["name"] = self.name
         out["batched"] = bool(self.batched)
         for key in MATRIX_NAMES + ("designs", "input_offsets"):
@@ -228,8 +258,9 @@ class LinearModel:
     real_fields: ClassVar[tuple[tuple[str, str], ...]] = ()
 
     def __post_init__(self) -> None:
-        check.check_fields(self, positive_fields=self.positive_fields,
-                           non_negative_fields=self.non_negative_fields)
+        check.check_fields(
+            self, positive_fields=self.positive_fields, non_negative_fields=self.non_negative_fields
+        )
         for name, _ in self.real_fields:
             object.__setattr__(self, name, check.as_real(name, getattr(self, name)))
 
@@ -432,8 +463,9 @@ def as_vehicle(car, designs=None, parameters: Sequence[str] | None = None) -> Li
     return car.vehicle(designs, parameters)
 
 
-def check_parameters(car, parameters: Sequence[str] | None = None,
-                     label: str = "parameters") -> tuple[str, ...]:
+def check_parameters(
+    car, parameters: Sequence[str] | None = None, label: str = "parameters"
+) -> tuple[str, ...]:
     """Validate the names of design columns: distinct parameters of ``car``.
 
     ``label`` names the argument in the error message (``variables`` for a problem, say).

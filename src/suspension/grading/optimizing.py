@@ -34,8 +34,20 @@ TWO_PI = 2.0 * np.pi
 
 # A short road keeps every check fast (a fifth of a second at most).
 _ROAD_C = RandomRoad(length=100.0, roughness="C", velocity=20.0, seed=1)
-_HEAVY = HalfCar(ms=1400.0, Iy=1600.0, m1=50.0, m2=55.0, a=1.3, b=1.2, k1=210_000.0,
-                 k2=220_000.0, k3=30_000.0, k4=26_000.0, c1=2_200.0, c2=2_000.0)
+_HEAVY = HalfCar(
+    ms=1400.0,
+    Iy=1600.0,
+    m1=50.0,
+    m2=55.0,
+    a=1.3,
+    b=1.2,
+    k1=210_000.0,
+    k2=220_000.0,
+    k3=30_000.0,
+    k4=26_000.0,
+    c1=2_200.0,
+    c2=2_000.0,
+)
 
 
 @functools.lru_cache(maxsize=1)
@@ -57,29 +69,36 @@ def _car_objectives(car: HalfCar, road: RandomRoad) -> np.ndarray:
 
 def _beating(F, f_car):
     """Reference: rows of F that dominate f_car (the package's dominance test), ascending."""
-    return np.array([i for i, row in enumerate(np.asarray(F)) if dominates(row, f_car)],
-                    dtype=int)
+    return np.array([i for i, row in enumerate(np.asarray(F)) if dominates(row, f_car)], dtype=int)
 
 
 def _beating_cases(hidden=False):
     run = _small_run()
     f_default = _car_objectives(HalfCar(), _ROAD_C)
     f_car = np.array([0.80, 0.0100, 0.0120])
-    hand = np.array([
-        [0.70, 0.0090, 0.0110],   # better in all three
-        [0.80, 0.0095, 0.0110],   # equal comfort, less travel: dominates too
-        [0.80, 0.0100, 0.0120],   # the car itself: equal is not better
-        [0.60, 0.0150, 0.0100],   # more comfortable, but more front travel
-        [0.79, 0.0100, 0.0121],   # a trade-off by a hair
-        [0.90, 0.0080, 0.0080],   # less travel, less comfort
-    ])
+    hand = np.array(
+        [
+            [0.70, 0.0090, 0.0110],  # better in all three
+            [0.80, 0.0095, 0.0110],  # equal comfort, less travel: dominates too
+            [0.80, 0.0100, 0.0120],  # the car itself: equal is not better
+            [0.60, 0.0150, 0.0100],  # more comfortable, but more front travel
+            [0.79, 0.0100, 0.0121],  # a trade-off by a hair
+            [0.90, 0.0080, 0.0080],  # less travel, less comfort
+        ]
+    )
     none = np.array([[0.9, 0.011, 0.013], [1.0, 0.009, 0.013]])
     f_worn = _car_objectives(HalfCar(c1=700.0, c2=600.0), _ROAD_C)
     cases = [
-        (np.asarray(run.F), f_worn,
-         "the front of a small run against the default car with worn dampers (seven beat it)"),
-        (np.asarray(run.F), f_default,
-         "the same front against the default car (none beats it: it is near the front)"),
+        (
+            np.asarray(run.F),
+            f_worn,
+            "the front of a small run against the default car with worn dampers (seven beat it)",
+        ),
+        (
+            np.asarray(run.F),
+            f_default,
+            "the same front against the default car (none beats it: it is near the front)",
+        ),
         (hand, f_car, "six hand-made designs: ties, the car itself, trade-offs"),
         (none, f_car, "a front where no design beats the car"),
     ]
@@ -101,13 +120,13 @@ def _better_in_all(expected, F, f_car):
 
 
 def _dominated_by_the_car(expected, F, f_car):
-    return np.array([i for i, row in enumerate(np.asarray(F)) if dominates(f_car, row)],
-                    dtype=int)
+    return np.array([i for i, row in enumerate(np.asarray(F)) if dominates(f_car, row)], dtype=int)
 
 
 def _not_dominated_by_the_car(expected, F, f_car):
-    return np.array([i for i, row in enumerate(np.asarray(F)) if not dominates(f_car, row)],
-                    dtype=int)
+    return np.array(
+        [i for i, row in enumerate(np.asarray(F)) if not dominates(f_car, row)], dtype=int
+    )
 
 
 register(
@@ -117,25 +136,32 @@ register(
         cases=_beating_cases,
         hidden_cases=lambda: _beating_cases(hidden=True),
         mistakes=(
-            Mistake(_better_in_one,
-                    "Better in one objective is not enough: a design that buys comfort with "
-                    "more travel does not beat the car. It must be no worse in every objective "
-                    "and better in at least one."),
-            Mistake(_better_in_all,
-                    "Strictly better in every objective is too strict: a design with the same "
-                    "comfort and less travel beats the car too (no worse everywhere, better "
-                    "somewhere)."),
-            Mistake(_dominated_by_the_car,
-                    "These are the designs the car beats: every objective is minimized, so the "
-                    "better design has the smaller values."),
-            Mistake(_not_dominated_by_the_car,
-                    "These are the designs the car does not beat, trade-offs included; the task "
-                    "asks for the designs that beat the car."),
-            Mistake(lambda expected, F, f_car: expected + 1,
-                    "Row indices count from 0."),
+            Mistake(
+                _better_in_one,
+                "Better in one objective is not enough: a design that buys comfort with "
+                "more travel does not beat the car. It must be no worse in every objective "
+                "and better in at least one.",
+            ),
+            Mistake(
+                _better_in_all,
+                "Strictly better in every objective is too strict: a design with the same "
+                "comfort and less travel beats the car too (no worse everywhere, better "
+                "somewhere).",
+            ),
+            Mistake(
+                _dominated_by_the_car,
+                "These are the designs the car beats: every objective is minimized, so the "
+                "better design has the smaller values.",
+            ),
+            Mistake(
+                _not_dominated_by_the_car,
+                "These are the designs the car does not beat, trade-offs included; the task "
+                "asks for the designs that beat the car.",
+            ),
+            Mistake(lambda expected, F, f_car: expected + 1, "Row indices count from 0."),
         ),
         general_hint="Row i beats the car when all(F[i] <= f_car) and any(F[i] < f_car); "
-                     "return those i in ascending order, as an array of int.",
+        "return those i in ascending order, as an array of int.",
     )
 )
 
@@ -169,8 +195,12 @@ def _bounds_from(masses, omega=TWO_PI, factor=2.0, damper_springs=("low", "high"
         soft, stiff = mass * (omega * f_low) ** 2, mass * (omega * f_high) ** 2
         pick = {"low": soft, "high": stiff}
         springs.append((soft, stiff))
-        dampers.append((factor * z_low * np.sqrt(pick[damper_springs[0]] * mass),
-                        factor * z_high * np.sqrt(pick[damper_springs[1]] * mass)))
+        dampers.append(
+            (
+                factor * z_low * np.sqrt(pick[damper_springs[0]] * mass),
+                factor * z_high * np.sqrt(pick[damper_springs[1]] * mass),
+            )
+        )
     return np.array(springs + dampers)
 
 
@@ -185,38 +215,54 @@ register(
         cases=_bounds_cases,
         hidden_cases=lambda: _bounds_cases(_HIDDEN_BOUND_CARS),
         mistakes=(
-            Mistake(lambda B, car: B.T,
-                    "Return one (lower, upper) row per variable: shape (4, 2), not (2, 4)."),
-            Mistake(lambda B, car: _bounds_from(_shares(car)[::-1]),
-                    "The axle shares are swapped. The front axle is a from the centre of "
-                    "gravity and carries ms b / (a + b); the rear carries ms a / (a + b) (the "
-                    "nearer axle carries more)."),
-            Mistake(lambda B, car: _bounds_from((car.ms, car.ms)),
-                    "Each axle carries only its static share of the body mass, "
-                    "ms b / (a + b) at the front and ms a / (a + b) at the rear, not all of ms."),
-            Mistake(lambda B, car: _bounds_from((car.ms / 2, car.ms / 2)),
-                    "The body mass is not split half and half: the front share is "
-                    "ms b / (a + b), the rear ms a / (a + b)."),
-            Mistake(lambda B, car: _bounds_from(_shares(car), omega=1.0),
-                    "The ride frequency is in Hz: k = m (2 pi f)^2, not m f^2."),
-            Mistake(lambda B, car: _bounds_from(_shares(car), factor=1.0),
-                    "The damping ratio is zeta = c / (2 sqrt(k m)): c = 2 zeta sqrt(k m), "
-                    "don't forget the 2."),
-            Mistake(lambda B, car: _bounds_from(_shares(car), damper_springs=("low", "low")),
-                    "The upper damper bound uses the stiffest spring: c_max = 2 * 0.6 * "
-                    "sqrt(k_max m)."),
-            Mistake(lambda B, car: _bounds_from(_shares(car), damper_springs=("high", "high")),
-                    "The lower damper bound uses the softest spring: c_min = 2 * 0.1 * "
-                    "sqrt(k_min m)."),
-            Mistake(lambda B, car: B[[0, 2, 1, 3]],
-                    "Rows in the paper's order: k3, k4 (front and rear spring), then c1, c2 "
-                    "(front and rear damper)."),
+            Mistake(
+                lambda B, car: B.T,
+                "Return one (lower, upper) row per variable: shape (4, 2), not (2, 4).",
+            ),
+            Mistake(
+                lambda B, car: _bounds_from(_shares(car)[::-1]),
+                "The axle shares are swapped. The front axle is a from the centre of "
+                "gravity and carries ms b / (a + b); the rear carries ms a / (a + b) (the "
+                "nearer axle carries more).",
+            ),
+            Mistake(
+                lambda B, car: _bounds_from((car.ms, car.ms)),
+                "Each axle carries only its static share of the body mass, "
+                "ms b / (a + b) at the front and ms a / (a + b) at the rear, not all of ms.",
+            ),
+            Mistake(
+                lambda B, car: _bounds_from((car.ms / 2, car.ms / 2)),
+                "The body mass is not split half and half: the front share is "
+                "ms b / (a + b), the rear ms a / (a + b).",
+            ),
+            Mistake(
+                lambda B, car: _bounds_from(_shares(car), omega=1.0),
+                "The ride frequency is in Hz: k = m (2 pi f)^2, not m f^2.",
+            ),
+            Mistake(
+                lambda B, car: _bounds_from(_shares(car), factor=1.0),
+                "The damping ratio is zeta = c / (2 sqrt(k m)): c = 2 zeta sqrt(k m), "
+                "don't forget the 2.",
+            ),
+            Mistake(
+                lambda B, car: _bounds_from(_shares(car), damper_springs=("low", "low")),
+                "The upper damper bound uses the stiffest spring: c_max = 2 * 0.6 * sqrt(k_max m).",
+            ),
+            Mistake(
+                lambda B, car: _bounds_from(_shares(car), damper_springs=("high", "high")),
+                "The lower damper bound uses the softest spring: c_min = 2 * 0.1 * sqrt(k_min m).",
+            ),
+            Mistake(
+                lambda B, car: B[[0, 2, 1, 3]],
+                "Rows in the paper's order: k3, k4 (front and rear spring), then c1, c2 "
+                "(front and rear damper).",
+            ),
         ),
         rtol=1e-9,
         unit="(N/m for k3, k4; N s/m for c1, c2)",
         general_hint="Springs: k = m (2 pi f)^2 at f = 0.7 and 1.6 Hz; dampers: c = 2 zeta "
-                     "sqrt(k m) with zeta = 0.1 on the softest and 0.6 on the stiffest spring; "
-                     "m the axle's share of the body mass.",
+        "sqrt(k m) with zeta = 0.1 on the softest and 0.6 on the stiffest spring; "
+        "m the axle's share of the body mass.",
     )
 )
 
@@ -232,8 +278,11 @@ def _hidden_knee_cases():
     convex = np.column_stack([t, (1.0 - t) ** 3])
     scaled = np.column_stack([5.0 + 20.0 * t, 0.03 * (1.0 - t**0.3)])
     return [
-        Case((np.asarray(run.history[5].F),), knee_point(run.history[5].F),
-             "an early front of a small run"),
+        Case(
+            (np.asarray(run.history[5].F),),
+            knee_point(run.history[5].F),
+            "an early front of a small run",
+        ),
         Case((convex,), knee_point(convex), "a strongly convex two-objective front"),
         Case((scaled,), knee_point(scaled), "a front with offsets and different scales"),
     ]
@@ -248,12 +297,16 @@ def _knee_cases():
     flat = np.asarray(run.F).copy()
     flat[:, 2] = 0.012  # the rear travel is the same for every design
     return [
-        Case((np.asarray(run.F),), knee_point(run.F), "the front of a small run of the paper's "
-             "problem (m/s^2, m, m)"),
+        Case(
+            (np.asarray(run.F),),
+            knee_point(run.F),
+            "the front of a small run of the paper's problem (m/s^2, m, m)",
+        ),
         Case((curve,), knee_point(curve), "a two-objective front, objectives of different scales"),
         Case((offset,), knee_point(offset), "a two-objective front, one objective far from zero"),
-        Case((flat,), knee_point(flat), "a front whose third objective is the same for every "
-             "design"),
+        Case(
+            (flat,), knee_point(flat), "a front whose third objective is the same for every design"
+        ),
         Case((np.array([[0.7, 0.01, 0.012]]),), 0, "a front of a single design"),
     ]
 
@@ -277,33 +330,46 @@ register(
         cases=_knee_cases,
         hidden_cases=lambda: _hidden_knee_cases(),
         mistakes=(
-            Mistake(_knee_with(lambda F: np.linalg.norm(_normalized(F), axis=1)),
-                    "An objective with the same value for every design has max - min = 0, and "
-                    "dividing by it gives NaN. Divide by 1 instead for such a column (it then "
-                    "adds nothing to the distance)."),
-            Mistake(lambda k, F: np.asarray(F)[k],
-                    "Return the index (row number) of the knee, an int, not its objective values."),
-            Mistake(lambda k, F: k + 1,
-                    "Python counts rows from 0: return the index as np.argmin gives it, "
-                    "without adding 1."),
-            Mistake(_knee_with(lambda F: np.linalg.norm(F, axis=1)),
-                    "Normalize first: without it the objective with the largest numbers (the "
-                    "acceleration, ~1 m/s^2, against travels of ~0.01 m) decides alone. Scale "
-                    "each column to [0, 1] by (F - min) / (max - min)."),
-            Mistake(_knee_with(lambda F: np.linalg.norm(_normalized(F, subtract=False), axis=1)),
-                    "Dividing by the maximum is not enough: subtract each column's minimum "
-                    "too, (F - min) / (max - min), so that 0 is the best value on the front."),
-            Mistake(lambda k, F: int(np.argmax(np.linalg.norm(_normalized(F), axis=1))),
-                    "The knee is the design *closest* to the ideal point: np.argmin, not "
-                    "np.argmax."),
-            Mistake(_knee_with(lambda F: np.sum(_normalized(F), axis=1)),
-                    "Use the Euclidean distance to the ideal point, "
-                    "np.linalg.norm(normalized, axis=1), not the sum of the normalized values."),
+            Mistake(
+                _knee_with(lambda F: np.linalg.norm(_normalized(F), axis=1)),
+                "An objective with the same value for every design has max - min = 0, and "
+                "dividing by it gives NaN. Divide by 1 instead for such a column (it then "
+                "adds nothing to the distance).",
+            ),
+            Mistake(
+                lambda k, F: np.asarray(F)[k],
+                "Return the index (row number) of the knee, an int, not its objective values.",
+            ),
+            Mistake(
+                lambda k, F: k + 1,
+                "Python counts rows from 0: return the index as np.argmin gives it, "
+                "without adding 1.",
+            ),
+            Mistake(
+                _knee_with(lambda F: np.linalg.norm(F, axis=1)),
+                "Normalize first: without it the objective with the largest numbers (the "
+                "acceleration, ~1 m/s^2, against travels of ~0.01 m) decides alone. Scale "
+                "each column to [0, 1] by (F - min) / (max - min).",
+            ),
+            Mistake(
+                _knee_with(lambda F: np.linalg.norm(_normalized(F, subtract=False), axis=1)),
+                "Dividing by the maximum is not enough: subtract each column's minimum "
+                "too, (F - min) / (max - min), so that 0 is the best value on the front.",
+            ),
+            Mistake(
+                lambda k, F: int(np.argmax(np.linalg.norm(_normalized(F), axis=1))),
+                "The knee is the design *closest* to the ideal point: np.argmin, not np.argmax.",
+            ),
+            Mistake(
+                _knee_with(lambda F: np.sum(_normalized(F), axis=1)),
+                "Use the Euclidean distance to the ideal point, "
+                "np.linalg.norm(normalized, axis=1), not the sum of the normalized values.",
+            ),
         ),
         rtol=0.0,
         atol=0.0,
         general_hint="Normalize each objective over the front, (F - F.min(0)) / (F.max(0) - "
-                     "F.min(0)), then return the row with the smallest Euclidean norm.",
+        "F.min(0)), then return the row with the smallest Euclidean norm.",
     )
 )
 
@@ -315,37 +381,59 @@ register(
 
 def _stacked(fronts):
     generation = np.concatenate([np.full(len(front.F), front.number) for front in fronts])
-    return (generation, np.vstack([front.F for front in fronts]),
-            np.vstack([front.X for front in fronts]))
+    return (
+        generation,
+        np.vstack([front.F for front in fronts]),
+        np.vstack([front.X for front in fronts]),
+    )
 
 
 def _results_cases(hidden=False):
     if hidden:
         run = _small_run()
         rng = np.random.default_rng(12)
-        fronts = [Generation(g.number, np.asarray(g.X), np.asarray(g.F))
-                  for g in run.history[4:7]]
+        fronts = [Generation(g.number, np.asarray(g.X), np.asarray(g.F)) for g in run.history[4:7]]
         two = [Generation(5, rng.uniform(0.0, 1.0, (2, 3)), rng.uniform(0.0, 9.0, (2, 4)))]
         return [
-            Case((format_text(fronts, PAPER_OBJECTIVES, ("k3", "k4", "c1", "c2")),),
-                 _stacked(fronts), "generations 5 to 7 of a small run"),
-            Case((format_text(two, ("f1", "f2", "f3", "f4"), ("x1", "x2", "x3")),),
-                 _stacked(two), "one generation numbered 5, 4 objectives and 3 variables"),
+            Case(
+                (format_text(fronts, PAPER_OBJECTIVES, ("k3", "k4", "c1", "c2")),),
+                _stacked(fronts),
+                "generations 5 to 7 of a small run",
+            ),
+            Case(
+                (format_text(two, ("f1", "f2", "f3", "f4"), ("x1", "x2", "x3")),),
+                _stacked(two),
+                "one generation numbered 5, 4 objectives and 3 variables",
+            ),
         ]
     run = _small_run()
     paper = [Generation(g.number, np.asarray(g.X), np.asarray(g.F)) for g in run.history[:4]]
     rng = np.random.default_rng(11)
-    tyres = [Generation(1, rng.uniform(5e3, 3e5, (3, 6)), rng.uniform(0.0, 1.0, (3, 2))),
-             Generation(2, rng.uniform(5e3, 3e5, (1, 6)), rng.uniform(0.0, 1.0, (1, 2)))]
+    tyres = [
+        Generation(1, rng.uniform(5e3, 3e5, (3, 6)), rng.uniform(0.0, 1.0, (3, 2))),
+        Generation(2, rng.uniform(5e3, 3e5, (1, 6)), rng.uniform(0.0, 1.0, (1, 2))),
+    ]
     last_single = paper[:2] + [Generation(3, paper[2].X[:1], paper[2].F[:1])]
     cases = []
     for fronts, objective_names, variable_names, label in (
-        (paper, PAPER_OBJECTIVES, ("k3", "k4", "c1", "c2"),
-         "the first 4 generations of a small run of the paper's problem"),
-        (tyres, ("body_acceleration", "tire_force_front"), ("k3", "k4", "c1", "c2", "k1", "k2"),
-         "2 objectives and 6 design variables (the tyres optimized too)"),
-        (last_single, PAPER_OBJECTIVES, ("k3", "k4", "c1", "c2"),
-         "a file whose last generation has a single solution"),
+        (
+            paper,
+            PAPER_OBJECTIVES,
+            ("k3", "k4", "c1", "c2"),
+            "the first 4 generations of a small run of the paper's problem",
+        ),
+        (
+            tyres,
+            ("body_acceleration", "tire_force_front"),
+            ("k3", "k4", "c1", "c2", "k1", "k2"),
+            "2 objectives and 6 design variables (the tyres optimized too)",
+        ),
+        (
+            last_single,
+            PAPER_OBJECTIVES,
+            ("k3", "k4", "c1", "c2"),
+            "a file whose last generation has a single solution",
+        ),
     ):
         text = format_text(fronts, objective_names, variable_names)
         cases.append(Case((text,), _stacked(fronts), label))
@@ -370,24 +458,31 @@ register(
         cases=_results_cases,
         hidden_cases=lambda: _results_cases(hidden=True),
         mistakes=(
-            Mistake(lambda e, text: (e[0], e[2], e[1]),
-                    "The objective line comes first, then the design line: F holds the "
-                    "objective values (the first line of each pair), X the design variables."),
-            Mistake(_generations_from_zero,
-                    "Keep the generation numbers as the file writes them: the initial "
-                    "population is 'Generation 1', not 0."),
-            Mistake(_without_last_generation,
-                    "The last generation is missing: no 'Generation' header follows it, so "
-                    "keep the rows you collected after the loop ends too."),
-            Mistake(lambda e, text: (np.unique(e[0]), e[1], e[2]),
-                    "generation needs one entry per solution (row of F and X), not one per "
-                    "generation."),
+            Mistake(
+                lambda e, text: (e[0], e[2], e[1]),
+                "The objective line comes first, then the design line: F holds the "
+                "objective values (the first line of each pair), X the design variables.",
+            ),
+            Mistake(
+                _generations_from_zero,
+                "Keep the generation numbers as the file writes them: the initial "
+                "population is 'Generation 1', not 0.",
+            ),
+            Mistake(
+                _without_last_generation,
+                "The last generation is missing: no 'Generation' header follows it, so "
+                "keep the rows you collected after the loop ends too.",
+            ),
+            Mistake(
+                lambda e, text: (np.unique(e[0]), e[1], e[2]),
+                "generation needs one entry per solution (row of F and X), not one per generation.",
+            ),
         ),
         rtol=0.0,
         atol=0.0,
         general_hint="Skip the lines that start with '#'. A line 'Generation g: n solutions' "
-                     "starts a generation; then come n pairs of lines, objectives first, design "
-                     "variables second. Every number reads back exactly with float().",
+        "starts a generation; then come n pairs of lines, objectives first, design "
+        "variables second. Every number reads back exactly with float().",
     )
 )
 
@@ -419,19 +514,27 @@ def _limit_cases():
     limit = float(np.median(F[:, 1:3].max(axis=1)))
     # Each usual mistake picks a different row here: right 4, position among the feasible 2,
     # no limit 1, strict < 5, front travel only 3, least travel 0.
-    edge = np.array([
-        [0.90, 0.0050, 0.0050],
-        [0.60, 0.0110, 0.0090],   # most comfortable, front travel over the limit
-        [0.66, 0.0080, 0.0070],
-        [0.62, 0.0070, 0.0105],   # rear travel over the limit
-        [0.64, 0.0100, 0.0080],   # exactly at the limit: allowed, and the answer
-        [0.65, 0.0090, 0.0090],
-    ])
+    edge = np.array(
+        [
+            [0.90, 0.0050, 0.0050],
+            [0.60, 0.0110, 0.0090],  # most comfortable, front travel over the limit
+            [0.66, 0.0080, 0.0070],
+            [0.62, 0.0070, 0.0105],  # rear travel over the limit
+            [0.64, 0.0100, 0.0080],  # exactly at the limit: allowed, and the answer
+            [0.65, 0.0090, 0.0090],
+        ]
+    )
     return [
-        Case((edge, 0.010), _best_within(edge, 0.010),
-             "six designs, the best exactly at the 10 mm limit"),
-        Case((F, limit), _best_within(F, limit),
-             f"the front of a small run, limit {1e3 * limit:.2f} mm"),
+        Case(
+            (edge, 0.010),
+            _best_within(edge, 0.010),
+            "six designs, the best exactly at the 10 mm limit",
+        ),
+        Case(
+            (F, limit),
+            _best_within(F, limit),
+            f"the front of a small run, limit {1e3 * limit:.2f} mm",
+        ),
         Case((F, 1.0), _best_within(F, 1.0), "a limit of 1 m that every design meets"),
     ]
 
@@ -466,24 +569,30 @@ register(
         cases=_limit_cases,
         hidden_cases=lambda: _hidden_limit_cases(),
         mistakes=(
-            Mistake(_index_in_filtered,
-                    "That is the position among the designs that meet the limit; return the row "
-                    "of F itself (np.flatnonzero(inside)[...] maps it back)."),
-            Mistake(_front_only,
-                    "Both travels must meet the limit: the front (column 1) and the rear "
-                    "(column 2)."),
-            Mistake(_strict,
-                    "A travel equal to the limit is allowed: 'within' means <=, not <."),
-            Mistake(_least_travel,
-                    "Among the designs that meet the limit, pick the one with the lowest body "
-                    "acceleration (column 0), not the lowest travel."),
-            Mistake(lambda expected, F, limit: int(np.argmin(np.asarray(F)[:, 0])),
-                    "The most comfortable design of the whole front breaks the limit here: keep "
-                    "only the designs whose two travels are <= limit first."),
+            Mistake(
+                _index_in_filtered,
+                "That is the position among the designs that meet the limit; return the row "
+                "of F itself (np.flatnonzero(inside)[...] maps it back).",
+            ),
+            Mistake(
+                _front_only,
+                "Both travels must meet the limit: the front (column 1) and the rear (column 2).",
+            ),
+            Mistake(_strict, "A travel equal to the limit is allowed: 'within' means <=, not <."),
+            Mistake(
+                _least_travel,
+                "Among the designs that meet the limit, pick the one with the lowest body "
+                "acceleration (column 0), not the lowest travel.",
+            ),
+            Mistake(
+                lambda expected, F, limit: int(np.argmin(np.asarray(F)[:, 0])),
+                "The most comfortable design of the whole front breaks the limit here: keep "
+                "only the designs whose two travels are <= limit first.",
+            ),
         ),
         rtol=0.0,
         atol=0.0,
         general_hint="inside = (F[:, 1] <= limit) & (F[:, 2] <= limit); among those rows take "
-                     "the one with the smallest F[:, 0], and return its row number in F.",
+        "the one with the smallest F[:, 0], and return its row number in F.",
     )
 )
