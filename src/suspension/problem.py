@@ -25,7 +25,7 @@ import numpy as np
 
 from suspension import _validation as check
 from suspension.half_car import HalfCar
-from suspension.multiobjective import NSGA2Result, nsga2
+from suspension.multiobjective import NSGA2Result, non_dominated_rank, nsga2
 from suspension.objectives import (
     PAPER_OBJECTIVES,
     available_objectives,
@@ -206,6 +206,43 @@ class SuspensionProblem:
             callback=callback,
             **options,
         )
+
+
+def reference_front(
+    problem: SuspensionProblem, points: int = 10, chunk: int = 2000
+) -> tuple[np.ndarray, np.ndarray]:
+    """A dense reference front: the non-dominated designs of a full grid over the bounds.
+
+    Every variable takes ``points`` equally spaced values from its lower to its upper bound,
+    and all ``points ** n_var`` designs are evaluated (``problem.evaluate``, in chunks of
+    ``chunk`` designs to bound the memory); the designs no other grid design dominates are
+    kept (:func:`~suspension.multiobjective.non_dominated_rank`, O(N log^2 N) for three
+    objectives). A brute-force yardstick for the fronts NSGA-II finds, independent of any
+    optimizer; its cost grows as ``points ** n_var``.
+
+    Parameters
+    ----------
+    problem : SuspensionProblem
+        The problem (its bounds, in the variables' units: N/m, N s/m).
+    points : int
+        Values per variable, at least 2.
+    chunk : int
+        Designs evaluated at a time, at least 1.
+
+    Returns
+    -------
+    X : ndarray, shape (n_front, n_var)
+        The non-dominated grid designs, in grid order.
+    F : ndarray, shape (n_front, n_obj)
+        Their objectives, in ``problem.units``.
+    """
+    points = check.positive_int("points", points, minimum=2)
+    chunk = check.positive_int("chunk", chunk)
+    axes = [np.linspace(low, high, points) for low, high in problem.bounds]
+    X = np.stack(np.meshgrid(*axes, indexing="ij"), axis=-1).reshape(-1, len(axes))
+    F = np.concatenate([problem.evaluate(X[i : i + chunk]) for i in range(0, len(X), chunk)])
+    front = non_dominated_rank(F) == 0
+    return X[front], F[front]
 
 
 def knee_point(F) -> int:
