@@ -106,6 +106,20 @@ def test_sigint_from_outside_then_resume(tmp_path):
     assert not [p for p in os.listdir(tmp_path) if p.endswith(".tmp")]
 
 
+def test_stopped_before_its_first_checkpoint_then_resumed(tmp_path):
+    """Ctrl-C or kill -9 between the first generation's records and its checkpoint: resume
+    starts the run over (found by test_sigint_from_outside_then_resume, once in a while)."""
+    whole, part = tmp_path / "whole.txt", tmp_path / "part.txt"
+    cli.main(["optimize", *SMALL, "--output", str(whole)])
+    cli.main(["optimize", *SMALL, "--output", str(part)])
+    record = tmp_path / "part.json"  # the state the interruption leaves: generation 1 appended,
+    record.write_text("".join(record.read_text().splitlines(keepends=True)[:2]))  # no checkpoint
+    (tmp_path / "part.checkpoint.json").unlink()
+    cli.main(["optimize", *SMALL, "--output", str(part), "--resume"])
+    assert part.read_text() == whole.read_text()
+    assert (tmp_path / "part.json").read_text() == (tmp_path / "whole.json").read_text()
+
+
 def test_resume_with_other_settings_is_refused(tmp_path, capsys):
     output = tmp_path / "run.txt"
     cli.main(["optimize", *SMALL, "--output", str(output)])

@@ -472,9 +472,10 @@ class RunFiles:
         return the checkpoint; None (after :meth:`start`) when the run was stopped before its
         first generation was recorded. ``ValueError`` when the files do not allow it."""
         if not self.checkpoint_path.exists():
-            record = read_json(self.json_path)
-            if record["run"] == self.run and not record["generations"]:
-                self.start()  # stopped before generation 1 was recorded: nothing to continue
+            if read_header(self.json_path)["run"] == self.run and self._at_most_one_record():
+                # stopped before its first checkpoint (the first generation's records may be
+                # appended already): nothing to continue from, so the run starts over
+                self.start()
                 return None
             raise ValueError(
                 f"{self.checkpoint_path} is missing: there is no checkpoint to "
@@ -507,6 +508,11 @@ class RunFiles:
         self.generations = stored["generation"]
         self.last = record["generations"][self.generations - 1]
         return Checkpoint.from_dict(stored["checkpoint"])
+
+    def _at_most_one_record(self) -> bool:
+        """True when the JSON record holds its header and at most one generation's line."""
+        with open(self.json_path, "rb") as stream:
+            return sum(1 for _ in stream) <= 2
 
     def add(self, generation: Generation) -> None:
         """Append one finished generation to both records, then replace the checkpoint."""
