@@ -101,7 +101,10 @@ def test_sigint_from_outside_then_resume(tmp_path):
         time.sleep(0.02)
     process.send_signal(signal.SIGINT)
     process.communicate(timeout=60)
-    subprocess.run([*command, "--output", str(part), "--resume"], check=True, capture_output=True)
+    resumed = subprocess.run(
+        [*command, "--output", str(part), "--resume"], capture_output=True, text=True
+    )
+    assert resumed.returncode == 0, resumed.stderr
     assert part.read_text() == whole.read_text()
     assert not [p for p in os.listdir(tmp_path) if p.endswith(".tmp")]
 
