@@ -67,6 +67,29 @@ def chromium_path() -> str | None:
     return None
 
 
+CHROMIUM_ARGS = [
+    "--no-sandbox",
+    "--disable-gpu",
+    "--disable-quic",
+    "--no-first-run",
+    "--disable-background-networking",
+    "--disable-component-update",
+    "--disable-sync",
+    "--allow-file-access-from-files",
+]
+"""Headless Chromium flags that work here as root, offline, from file:// pages."""
+
+
+def browser_or_skip() -> str:
+    """The Chromium executable; a skip without one locally, a failure under CI."""
+    executable = chromium_path()
+    if executable is None:
+        if os.environ.get("CI") == "true":
+            pytest.fail("Chromium is not installed; .ci/run installs the Debian package chromium")
+        pytest.skip("Chromium is not installed (apt-get install chromium); runs under CI")
+    return executable
+
+
 @pytest.fixture
 def device_node(tmp_path):
     """A character device of our own (the null device's numbers, made with mknod), so that a

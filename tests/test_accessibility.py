@@ -10,21 +10,12 @@ from pathlib import Path
 
 import nbformat
 import pytest
-from test_book import browser_or_skip
+from conftest import CHROMIUM_ARGS, browser_or_skip
 
 ROOT = Path(__file__).resolve().parents[1]
 AXE = ROOT / "node_modules" / "axe-core" / "axe.min.js"
 FAILING_IMPACTS = ("serious", "critical")
-ARGS = [
-    "--no-sandbox",
-    "--disable-gpu",
-    "--disable-quic",
-    "--no-first-run",
-    "--disable-background-networking",
-    "--disable-component-update",
-    "--disable-sync",
-    "--allow-file-access-from-files",
-]
+ARGS = CHROMIUM_ARGS
 NOTEBOOK_PAGES = sorted(
     f"{folder}/{path.stem}"
     for folder in ("book", "exercises")

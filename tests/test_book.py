@@ -2,12 +2,11 @@
 
 from __future__ import annotations
 
-import os
 import re
 from pathlib import Path
 
 import pytest
-from conftest import chromium_path
+from conftest import CHROMIUM_ARGS, browser_or_skip
 
 ROOT = Path(__file__).resolve().parents[1]
 EXTERNAL = re.compile(r"<(script|link|img|iframe|source)\b[^>]*\b(src|href)=\"(https?:)?//", re.I)
@@ -53,15 +52,6 @@ def test_exercise_pages_are_not_executed_and_solutions_are(built_book):
     assert "Well done" in solution
 
 
-def browser_or_skip():
-    executable = chromium_path()
-    if executable is None:
-        if os.environ.get("CI") == "true":
-            pytest.fail("Chromium is not installed; .ci/run installs the Debian package chromium")
-        pytest.skip("Chromium is not installed (apt-get install chromium); runs under CI")
-    return executable
-
-
 CHAPTERS = sorted(path.stem for path in (ROOT / "book").glob("*.ipynb"))
 BENIGN_CONSOLE = ("Got invalid theme mode",)  # the theme reads an empty localStorage on file://
 
@@ -81,19 +71,7 @@ def test_chapter_renders_offline_in_headless_chromium(built_book, chapter):
     failed: list[str] = []
     errors: list[str] = []
     with sync_playwright() as playwright:
-        browser = playwright.chromium.launch(
-            executable_path=executable,
-            args=[
-                "--no-sandbox",
-                "--disable-gpu",
-                "--disable-quic",
-                "--no-first-run",
-                "--disable-background-networking",
-                "--disable-component-update",
-                "--disable-sync",
-                "--allow-file-access-from-files",
-            ],
-        )
+        browser = playwright.chromium.launch(executable_path=executable, args=CHROMIUM_ARGS)
         context = browser.new_context(offline=True)
         page = context.new_page()
         page.on("request", lambda request: requests.append(request.url))

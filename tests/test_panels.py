@@ -18,7 +18,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from conftest import chromium_path
+from conftest import CHROMIUM_ARGS, browser_or_skip
 
 import suspension
 from suspension import comfort
@@ -27,16 +27,7 @@ from suspension.widgets import Panel, control, panels
 
 ROOT = Path(__file__).resolve().parents[1]
 RTOL = 1e-9
-ARGS = [
-    "--no-sandbox",
-    "--disable-gpu",
-    "--disable-quic",
-    "--no-first-run",
-    "--disable-background-networking",
-    "--disable-component-update",
-    "--disable-sync",
-    "--allow-file-access-from-files",
-]
+ARGS = CHROMIUM_ARGS
 EXPORTS = (
     "formMatrices",
     "frequencyResponse",
@@ -51,15 +42,6 @@ EXPORTS = (
     "stateMatrix",
     "dampedModes",
 )
-
-
-def browser_or_skip():
-    executable = chromium_path()
-    if executable is None:
-        if os.environ.get("CI") == "true":
-            pytest.fail("Chromium is not installed; .ci/run installs the Debian package chromium")
-        pytest.skip("Chromium is not installed (apt-get install chromium); runs under CI")
-    return executable
 
 
 @pytest.fixture(scope="module")
