@@ -87,6 +87,17 @@ def _too_much_work(max_attempts: int, t: float, t1: float, h: float) -> Integrat
     )
 
 
+def _check_attempt(
+    attempts: int, max_attempts: int, t: float, t1: float, h: float, min_step: float
+) -> None:
+    """Raise before another step attempt when the work bound is reached or the step ``h`` (s)
+    fell below ``min_step``, the round-off level at ``t`` (s)."""
+    if attempts >= max_attempts:
+        raise _too_much_work(max_attempts, t, t1, h)
+    if h < min_step:
+        raise IntegrationError(f"step size {h:.3g} s fell below round-off level at t = {t!r} s")
+
+
 def _frozen(array) -> np.ndarray:
     """A float copy of ``array`` that cannot be modified in place."""
     out = np.array(array, dtype=float)
@@ -659,12 +670,7 @@ def solve_rk45(
         h_abs = min(max(h_abs, min_step), max_step)
         rejected = False
         while True:
-            if len(steps) + n_rejected >= max_attempts:
-                raise _too_much_work(max_attempts, t, t1, h_abs)
-            if h_abs < min_step:
-                raise IntegrationError(
-                    f"step size {h_abs:.3g} s fell below round-off level at t = {t!r} s"
-                )
+            _check_attempt(len(steps) + n_rejected, max_attempts, t, t1, h_abs, min_step)
             t_new = min(t + h_abs, t1)
             h = t_new - t
             y_new, K = rk_step(counted, t, y, f, h, tableau)
@@ -878,12 +884,7 @@ def solve_rk45_batch(
         h_abs = min(max(h_abs, min_step), max_step)
         rejected = False
         while True:
-            if len(steps) + n_rejected >= max_attempts:
-                raise _too_much_work(max_attempts, t, t1, h_abs)
-            if h_abs < min_step:
-                raise IntegrationError(
-                    f"step size {h_abs:.3g} s fell below round-off level at t = {t!r} s"
-                )
+            _check_attempt(len(steps) + n_rejected, max_attempts, t, t1, h_abs, min_step)
             t_new = min(t + h_abs, t1)
             h = t_new - t
             y_new = _batch_step(fun, t, y, f, h, h * A, C, inputs(t, h), K, flat_K)
