@@ -231,11 +231,26 @@ def violation_levels(data, n):
 @FAST
 @given(integer_sets_any_m, st.data())
 def test_fast_rank_equals_paper_sort_on_tied_and_duplicated_points(F, data):
+    # Both rules for 3 or more objectives: the matrix for small sets, and (limit 0) the sweeps.
+    for limit in (mo.RANK_MATRIX_MAX, 0):
+        with pytest.MonkeyPatch.context() as patch:
+            patch.setattr(mo, "RANK_MATRIX_MAX", limit)
+            np.testing.assert_array_equal(non_dominated_rank(F), fast_non_dominated_sort(F)[1])
+            violation = violation_levels(data, len(F))
+            np.testing.assert_array_equal(
+                non_dominated_rank(F, violation), fast_non_dominated_sort(F, violation)[1]
+            )
+
+
+@pytest.mark.parametrize("n_obj", [3, 4, 6])
+@pytest.mark.parametrize("n", [mo.RANK_MATRIX_MAX - 1, mo.RANK_MATRIX_MAX])
+def test_small_set_ranking_equals_paper_sort_up_to_its_size_limit(n_obj, n):
+    rng = np.random.default_rng(n_obj)
+    F = np.round(rng.random((n, n_obj)), 1)  # many ties in every objective
+    points = np.unique(F, axis=0)  # distinct, lexicographically sorted, as the rule needs
+    np.testing.assert_array_equal(mo._rank_sorted_small(points), fast_non_dominated_sort(points)[1])
+    F = rng.random((n, n_obj))
     np.testing.assert_array_equal(non_dominated_rank(F), fast_non_dominated_sort(F)[1])
-    violation = violation_levels(data, len(F))
-    np.testing.assert_array_equal(
-        non_dominated_rank(F, violation), fast_non_dominated_sort(F, violation)[1]
-    )
 
 
 @pytest.mark.parametrize("n_obj", [2, 3, 4, 5])

@@ -375,6 +375,11 @@ def _sort_fronts(dominance: np.ndarray) -> tuple[list[np.ndarray], np.ndarray]:
 #: one block with every earlier point are held at once: ``RANK_BLOCK * N`` booleans).
 RANK_BLOCK = 256
 
+#: Up to this many distinct points, 3 or more objectives are ranked on one dominance matrix
+#: (:func:`_rank_sorted_small`, numpy only): below it that beats a Python loop over the points.
+#: The matrix takes ``4 * RANK_MATRIX_MAX**2`` bytes (1 MB).
+RANK_MATRIX_MAX = 500
+
 
 def non_dominated_rank(F: object, violation: object = None) -> np.ndarray:
     """The front of every design, as :func:`fast_non_dominated_sort` gives, but in O(N log N).
@@ -394,6 +399,9 @@ def non_dominated_rank(F: object, violation: object = None) -> np.ndarray:
     * 4 or more: blocks of ``RANK_BLOCK`` points are compared with all earlier points at once
       (numpy), and a point's front is one more than the largest front of its dominators.
       O(M N^2) comparisons, O(RANK_BLOCK N) memory.
+    * 3 or more objectives and at most ``RANK_MATRIX_MAX`` distinct points (the population of
+      a small run): Deb's counting sort on one dominance matrix, all in numpy, which at this
+      size costs less than the Python loop of the sweep.
 
     Identical objective vectors share their front (they do not dominate each other).
 
@@ -422,7 +430,7 @@ def non_dominated_rank(F: object, violation: object = None) -> np.ndarray:
 def _constrained_rank(F: np.ndarray, violation: np.ndarray) -> np.ndarray:
     """Constraint-domination ranks: feasible designs by Pareto rank, then violation levels."""
     feasible = violation <= 0.0
-    if np.all(feasible):
+    if feasible.all():
         return _pareto_rank(F)
     rank = np.empty(F.shape[0], dtype=int)
     feasible_rank = _pareto_rank(F[feasible])
@@ -441,14 +449,18 @@ def _pareto_rank(F: np.ndarray) -> np.ndarray:
         return rank
     order = np.lexsort(F.T[::-1])  # by f1, then f2, ...: every dominator comes first
     ordered = F[order]
-    new = np.ones(n, dtype=bool)
-    new[1:] = np.any(ordered[1:] != ordered[:-1], axis=1)
+    new = np.ones(n, dtype=bool)  # differs from the point before it
+    new[1:] = ordered[1:, 0] != ordered[:-1, 0]
+    for k in range(1, n_obj):  # a loop over the few columns is cheaper than any(axis=1)
+        new[1:] |= ordered[1:, k] != ordered[:-1, k]
     repeats = not new.all()
     distinct = ordered[new] if repeats else ordered
     if n_obj == 1:
         distinct_rank = np.arange(distinct.shape[0])
     elif n_obj == 2:
         distinct_rank = _rank_sorted_2d(distinct[:, 1].tolist())
+    elif distinct.shape[0] <= RANK_MATRIX_MAX:
+        distinct_rank = _rank_sorted_small(distinct)
     elif n_obj == 3:
         distinct_rank = _rank_sorted_3d(distinct[:, 1].tolist(), distinct[:, 2].tolist())
     else:
@@ -513,6 +525,23 @@ def _rank_sorted_3d(f2: list, f3: list) -> list:
         ys[start:stop] = [y]
         zs[start:stop] = [z]
     return rank
+
+
+def _rank_sorted_small(points: np.ndarray) -> np.ndarray:
+    """Ranks of a few hundred distinct points sorted lexicographically, any number of objectives.
+
+    In lexicographic order only an earlier point can dominate a later one, and for distinct
+    points "earlier, and no worse in f2, f3, ..." is domination. Each objective is replaced by
+    an integer key with the same order and ties (how many values are <= it), so that the N x N
+    comparisons run on small integers; then the fronts are peeled by Deb's counting
+    (:func:`_sort_fronts`, on a float matrix, whose sums are exact counts).
+    """
+    position = np.arange(points.shape[0], dtype=np.int16)
+    dominates = position[:, None] < position[None, :]  # dominates[j, i]: j is before i
+    for column in points.T[1:]:
+        key = np.searchsorted(np.sort(column), column, side="right").astype(np.int16)
+        dominates &= key[:, None] <= key[None, :]
+    return _sort_fronts(dominates.astype(np.float32))[1]
 
 
 def _rank_sorted_blocked(points: np.ndarray, block: int = RANK_BLOCK) -> np.ndarray:
@@ -582,8 +611,14 @@ def _crowding_by_front(F: np.ndarray, rank: np.ndarray) -> np.ndarray:
 
 
 def _orders_by_front(F: np.ndarray, rank: np.ndarray) -> np.ndarray:
-    """Column k: the row order sorting objective k within each front (stable), fronts first."""
-    return np.stack([np.lexsort((F[:, k], rank)) for k in range(F.shape[1])], axis=1)
+    """Column k: the row order sorting objective k within each front (stable), fronts first.
+
+    Every column is sorted by value at once, then (stably) by front: the order of
+    ``lexsort((F[:, k], rank))`` for every k, in two sorts in all.
+    """
+    by_value = np.argsort(F, axis=0, kind="stable")
+    by_front = np.argsort(rank[by_value], axis=0, kind="stable")
+    return by_value[by_front, np.arange(F.shape[1])]
 
 
 def _first_copies_by_front(F: np.ndarray, rank: np.ndarray, order: np.ndarray):
@@ -737,11 +772,10 @@ def tournament(
         Index of the winner of each tournament.
     """
     a, b = competitors[:, 0], competitors[:, 1]
-    same_rank = rank[a] == rank[b]
-    a_wins = (
-        (rank[a] < rank[b])
-        | (same_rank & (crowding[a] > crowding[b]))
-        | (same_rank & (crowding[a] == crowding[b]) & (coin < 0.5))
+    rank_a, rank_b, crowding_a, crowding_b = rank[a], rank[b], crowding[a], crowding[b]
+    a_wins = (rank_a < rank_b) | (
+        (rank_a == rank_b)
+        & ((crowding_a > crowding_b) | ((crowding_a == crowding_b) & (coin < 0.5)))
     )
     return np.where(a_wins, a, b)
 
@@ -927,8 +961,8 @@ def cross_sbx(
     value is copied from the parent. The defaults are those of pymoo 0.6.2 (``eta = 15``,
     crossover probability 0.9, 0.5 per variable, 0.5 exchange).
 
-    Random numbers are drawn in this order, all at once: one per mating (cross or not), then
-    one matrix each for which variables to cross, ``u`` and the exchange.
+    Random numbers are drawn in this order, all at once (one call): one per mating (cross or
+    not), then one matrix each for which variables to cross, ``u`` and the exchange.
 
     Parameters
     ----------
@@ -954,13 +988,13 @@ def cross_sbx(
     """
     n_matings, n_var = parents_a.shape
     lower, upper = _bounds_columns(lower, upper, n_var)
-    mated = rng.random(n_matings) < probability
-    crossed = rng.random((n_matings, n_var)) < variable_probability
-    u = rng.random((n_matings, n_var))
-    exchanged = rng.random((n_matings, n_var)) < exchange_probability
+    draws = rng.random(n_matings * (1 + 3 * n_var))
+    mated = draws[:n_matings] < probability
+    crossed, u, exchanged = draws[n_matings:].reshape(3, n_matings, n_var)
 
-    active = mated[:, None] & crossed & (np.abs(parents_a - parents_b) > SBX_EPS)
-    cells = np.flatnonzero(active)  # (mating, variable) pairs crossed, as flat indices
+    apart = np.abs(parents_a - parents_b) > SBX_EPS
+    active = mated[:, None] & (crossed < variable_probability) & apart
+    cells = active.ravel().nonzero()[0]  # (mating, variable) pairs crossed, as flat indices
     columns = cells % n_var
     children_a = np.array(parents_a, dtype=float, order="C")  # copies; ravel() is a view
     children_b = np.array(parents_b, dtype=float, order="C")
@@ -968,7 +1002,7 @@ def cross_sbx(
     c1, c2 = sbx_children(
         np.minimum(a, b), np.maximum(a, b), lower[columns], upper[columns], eta, u.ravel()[cells]
     )
-    swap = exchanged.ravel()[cells]
+    swap = exchanged.ravel()[cells] < exchange_probability
     children_a.ravel()[cells] = np.where(swap, c2, c1)
     children_b.ravel()[cells] = np.where(swap, c1, c2)
     return children_a, children_b
@@ -1035,8 +1069,8 @@ def mutate_polynomial(
     by :func:`polynomial_perturbation`. Defaults as pymoo 0.6.2 (``eta = 20``) except that every
     design is eligible (pymoo's per-design probability is 0.9).
 
-    Random numbers are drawn in this order: one per design, then a matrix for the variables,
-    then a matrix of ``u``.
+    Random numbers are drawn in this order, all at once (one call): one per design, then a
+    matrix for the variables, then a matrix of ``u``.
 
     Parameters
     ----------
@@ -1062,10 +1096,10 @@ def mutate_polynomial(
     lower, upper = _bounds_columns(lower, upper, n_var)
     if variable_probability is None:
         variable_probability = 1.0 / n_var
-    design_mutated = rng.random(n) < probability
-    variable_mutated = rng.random((n, n_var)) < variable_probability
-    u = rng.random((n, n_var))
-    cells = np.flatnonzero(design_mutated[:, None] & variable_mutated)
+    draws = rng.random(n * (1 + 2 * n_var))
+    design_mutated = draws[:n] < probability
+    variable_draws, u = draws[n:].reshape(2, n, n_var)
+    cells = (design_mutated[:, None] & (variable_draws < variable_probability)).ravel().nonzero()[0]
     columns = cells % n_var
     result = np.array(X, dtype=float, order="C")  # a copy; ravel() is a view
     values = result.ravel()
@@ -1406,6 +1440,13 @@ def _readonly(array: np.ndarray) -> np.ndarray:
     return array
 
 
+def _frozen(array: np.ndarray) -> np.ndarray:
+    """``array`` itself made read-only, not copied: for the arrays :func:`nsga2` makes anew
+    every generation and never writes into, so a history entry can share them safely."""
+    array.flags.writeable = False
+    return array
+
+
 @dataclass(frozen=True)
 class Generation:
     """What one generation of :func:`nsga2` leaves in the history (and a results file holds).
@@ -1596,6 +1637,8 @@ def _evaluate(fun: Callable, X: np.ndarray, name: str, width: int | None) -> np.
             f"{name} must return the same number of columns every call, {expected}, "
             f"got shape {values.shape}"
         )
+    if np.isfinite(values.sum()):  # the quick test: any NaN or inf would make the sum one
+        return values
     bad = np.flatnonzero(~np.all(np.isfinite(values), axis=1))
     if bad.size:
         raise ValueError(
@@ -1763,11 +1806,11 @@ def nsga2(
             checkpoint = Checkpoint(
                 number,
                 n_evaluations,
-                _readonly(X),
-                _readonly(F),
-                _readonly(V),
-                _readonly(rank),
-                _readonly(crowding),
+                _frozen(X),
+                _frozen(F),
+                _frozen(V),
+                _frozen(rank),
+                _frozen(crowding),
                 rng.bit_generator.state,
             )
             record = _record(number, n_evaluations, X, F, V, rank, checkpoint)
@@ -1782,8 +1825,8 @@ def nsga2(
         F_offspring = _evaluate(fun, offspring, "fun", n_obj)
         V_offspring, _ = _total_violation(constraints, offspring, n_con)
         n_evaluations += offspring.shape[0]
-        X = np.vstack([X, offspring])
-        F = np.vstack([F, F_offspring])
+        X = np.concatenate([X, offspring])
+        F = np.concatenate([F, F_offspring])
         V = np.concatenate([V, V_offspring])
         survivors, rank, crowding = _survive_ranked(F, _constrained_rank(F, V), pop_size)
         X, F, V = X[survivors], F[survivors], V[survivors]
@@ -1817,9 +1860,9 @@ def _record(number, n_evaluations, X, F, V, rank, checkpoint=None) -> Generation
     return Generation(
         number=number,
         n_evaluations=n_evaluations,
-        X=_readonly(X[first]),
-        F=_readonly(F[first]),
-        violation=_readonly(V[first]),
+        X=_frozen(X[first]),
+        F=_frozen(F[first]),
+        violation=_frozen(V[first]),
         checkpoint=checkpoint,
     )
 
@@ -2013,7 +2056,7 @@ sbx_exchange_probability, mutation_probability, mutation_variable_probability, e
             variable_probability=sbx_variable_probability,
             exchange_probability=sbx_exchange_probability,
         )
-        children = np.stack([children_a, children_b], axis=1).reshape(-1, X.shape[1])
+        children = np.concatenate([children_a, children_b], axis=1).reshape(-1, X.shape[1])
         children = mutate(
             children,
             bounds,
@@ -2029,4 +2072,4 @@ sbx_exchange_probability, mutation_probability, mutation_variable_probability, e
         if n_missing == 0:
             break
         known = np.vstack([known, children])
-    return np.vstack(batches)
+    return batches[0] if len(batches) == 1 else np.vstack(batches)
