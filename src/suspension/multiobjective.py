@@ -628,7 +628,7 @@ def _first_copies_by_front(F: np.ndarray, rank: np.ndarray, order: np.ndarray):
     no row can repeat another, and the full comparison is skipped.
     """
     f1 = F[order, 0]
-    if not np.any((f1[1:] == f1[:-1]) & (rank[order[1:]] == rank[order[:-1]])):
+    if not ((f1[1:] == f1[:-1]) & (rank[order[1:]] == rank[order[:-1]])).any():
         return None
     keys = [F[:, k] for k in range(F.shape[1] - 1, -1, -1)] + [rank]
     by_row = np.lexsort(keys)  # stable: equal rows stay in row order
@@ -651,20 +651,18 @@ def _survive_ranked(
     on them and on the front that is cut (:func:`_crowding_by_front`), and the cut front keeps
     its most isolated designs (ties by row). Gives what the per-front ``_survive`` gives.
     """
-    sizes = np.bincount(rank)
+    sizes = np.bincount(rank, minlength=1)
     taken = np.cumsum(sizes)
-    cut = int(np.searchsorted(taken, n_survivors))  # the front where the n-th survivor lies
-    candidates = np.flatnonzero(rank <= cut)
-    crowding = np.zeros(F.shape[0])
-    crowding[candidates] = _crowding_by_front(F[candidates], rank[candidates])
-    whole = candidates[rank[candidates] < cut]
-    whole = whole[np.argsort(rank[whole], kind="stable")]
-    last = candidates[rank[candidates] == cut]
-    room = n_survivors - whole.size
-    if last.size > room:
-        last = last[np.argsort(-crowding[last], kind="stable")[:room]]
-    survivors = np.concatenate([whole, last])
-    return survivors, rank[survivors], crowding[survivors]
+    cut = min(int(np.searchsorted(taken, n_survivors)), sizes.size - 1)  # the n-th survivor's
+    candidates = np.argsort(rank, kind="stable")[: taken[cut]]  # fronts up to the cut, in order
+    crowding = _crowding_by_front(F[candidates], rank[candidates])
+    n_whole = int(taken[cut] - sizes[cut])  # designs on the fronts taken whole
+    room = n_survivors - n_whole
+    if sizes[cut] > room:  # the cut front keeps its most isolated designs
+        kept = n_whole + np.argsort(-crowding[n_whole:], kind="stable")[:room]
+        chosen = np.concatenate([np.arange(n_whole), kept])
+        candidates, crowding = candidates[chosen], crowding[chosen]
+    return candidates, rank[candidates], crowding
 
 
 # ---------------------------------------------------------------------------------------------
@@ -1218,7 +1216,7 @@ def new_unique_rows(candidates: np.ndarray, existing: np.ndarray | None = None) 
     """
     candidates = np.asarray(candidates, dtype=float)
     n_existing = 0 if existing is None else len(existing)
-    rows = candidates if n_existing == 0 else np.vstack([existing, candidates])
+    rows = candidates if n_existing == 0 else np.concatenate([existing, candidates])
     keep = np.ones(rows.shape[0], dtype=bool)
     suspects = _rows_sharing_a_sum(rows)  # equal rows have equal sums: only these can repeat
     if suspects.size:
@@ -1232,7 +1230,7 @@ def new_unique_rows(candidates: np.ndarray, existing: np.ndarray | None = None) 
 def _rows_sharing_a_sum(rows: np.ndarray) -> np.ndarray:
     """Indices (ascending) of the rows whose sum is not unique (all rows if any is not finite)."""
     sums = rows.sum(axis=1)
-    if not np.all(np.isfinite(sums)):
+    if not np.isfinite(sums).all():
         return np.arange(rows.shape[0])
     order = np.argsort(sums)
     ordered = sums[order]
