@@ -16,10 +16,12 @@ from suspension.integrate import (
     RK4,
     ButcherTableau,
     dense_output,
+    linear_step_coefficients,
     rk_step,
     solve_fixed,
     solve_rk45,
     solve_rk45_batch,
+    solve_rk45_linear,
 )
 
 
@@ -562,3 +564,98 @@ def test_batch_rejects_bad_input(kwargs, match):
     arguments.update(kwargs)
     with pytest.raises(ValueError, match=match):
         solve_rk45_batch(**arguments)
+
+
+# --------------------------------------------------------------------------- linear batch
+
+
+def test_linear_step_is_the_dormand_prince_stability_polynomial():
+    # On y' = lambda y the step is y_new = R(z) y, z = h lambda, with Dormand-Prince's
+    # R(z) = 1 + z + z^2/2 + z^3/6 + z^4/24 + z^5/120 + z^6/600 (Hairer, Norsett & Wanner,
+    # Sec. IV.2); no power above 6 in the increment.
+    a, b = linear_step_coefficients()
+    expected = [0.0, 1.0, 1 / 2, 1 / 6, 1 / 24, 1 / 120, 1 / 600, 0.0]
+    np.testing.assert_allclose(a[0], expected, rtol=1e-13, atol=1e-15)
+    # the forcing enters with the weights B at power 0: sum_l B_l v_l
+    np.testing.assert_allclose(b[0, 0], DORMAND_PRINCE.B, atol=1e-15)
+    # the error estimate is h E @ K and its dense output sums to the increment at theta = 1
+    np.testing.assert_allclose(b[1, 0], DORMAND_PRINCE.E, atol=1e-15)
+    np.testing.assert_allclose(a[2:].sum(axis=0), a[0], atol=1e-13)
+    np.testing.assert_allclose(b[2:].sum(axis=0), b[0], atol=1e-13)
+
+
+def linear_systems(N=5, seed=2):
+    """N damped two-mass systems x' = A_i x + B_i u(t) (4 states, 2 inputs)."""
+    rng = np.random.default_rng(seed)
+    A = np.zeros((N, 4, 4))
+    A[:, 0, 2] = A[:, 1, 3] = 1.0
+    k1, k2 = rng.uniform(50.0, 400.0, (2, N))
+    c1, c2 = rng.uniform(0.5, 5.0, (2, N))
+    A[:, 2, 0], A[:, 2, 1], A[:, 2, 2] = -(k1 + k2), k2, -c1
+    A[:, 3, 0], A[:, 3, 1], A[:, 3, 3] = k2, -k2, -c2
+    B = np.zeros((N, 4, 2))
+    B[:, 2, 0], B[:, 3, 1] = k1, 3.0
+    return A, B
+
+
+def road_inputs(t, h):
+    times = t + DORMAND_PRINCE.C[1:] * h
+    return np.column_stack([np.sin(7.0 * times), 0.5 * np.cos(3.0 * times + 1.0)])
+
+
+def test_linear_batch_takes_the_steps_of_the_function_batch():
+    A, B = linear_systems()
+    t_eval = np.linspace(0.0, 4.0, 401)
+    y0 = np.random.default_rng(3).normal(size=(5, 4)) * 0.01
+    linear = solve_rk45_linear(A, B, road_inputs, (0.0, 4.0), y0, t_eval=t_eval)
+    generic = solve_rk45_batch(
+        lambda t, Y: np.matmul(A, Y[:, :, None])[:, :, 0],
+        (0.0, 4.0),
+        y0,
+        t_eval=t_eval,
+        forcing=lambda t, h: (B[None] @ road_inputs(t, h)[:, None, :, None])[..., 0],
+    )
+    assert (linear.n_accepted, linear.n_rejected) == (generic.n_accepted, generic.n_rejected)
+    assert linear.nfev == generic.nfev and linear.y.shape == (5, 401, 4)
+    # equal up to the rounding of the error estimate, which the controller carries on
+    np.testing.assert_allclose(linear.step_sizes, generic.step_sizes, rtol=1e-6)
+    peak = np.abs(generic.y).max(axis=1, keepdims=True)
+    assert np.all(np.abs(linear.y - generic.y) <= 1e-11 * peak)
+
+
+def test_linear_batch_against_solve_ivp():
+    A, B = linear_systems(N=3, seed=4)
+    t_eval = np.linspace(0.0, 3.0, 61)
+    sol = solve_rk45_linear(
+        A, B, road_inputs, (0.0, 3.0), np.zeros((3, 4)), t_eval=t_eval, rtol=1e-9, atol=1e-12
+    )
+    for i in range(3):
+        reference = scipy.integrate.solve_ivp(
+            lambda t, x: A[i] @ x + B[i] @ road_inputs(t, 0.0)[0],
+            (0.0, 3.0),
+            np.zeros(4),
+            t_eval=t_eval,
+            rtol=1e-11,
+            atol=1e-14,
+        )
+        peak = np.abs(reference.y).max()
+        assert np.abs(sol.y[i] - reference.y.T).max() <= 1e-6 * peak
+
+
+@pytest.mark.parametrize(
+    "kwargs, match",
+    [
+        (dict(A=np.zeros((2, 4, 4))), r"A and B must have shapes \(5, 4, 4\)"),
+        (dict(B=np.zeros((5, 4))), r"A and B must have shapes"),
+        (dict(inputs="road"), "inputs must be a callable"),
+        (dict(inputs=lambda t, h: np.zeros((6, 3))), r"inputs\(t, h\) must return shape \(6, 2\)"),
+        (dict(y0=np.zeros(4)), r"y0 must be an \(N, n\) array"),
+        (dict(rtol=1e-20), "rtol must be at least"),
+    ],
+)
+def test_linear_batch_rejects_bad_input(kwargs, match):
+    A, B = linear_systems()
+    arguments = dict(A=A, B=B, inputs=road_inputs, t_span=(0.0, 1.0), y0=np.zeros((5, 4)))
+    arguments.update(kwargs)
+    with pytest.raises(ValueError, match=match):
+        solve_rk45_linear(**arguments)

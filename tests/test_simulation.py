@@ -190,21 +190,17 @@ def test_road_forcing_by_angle_addition_equals_the_road():
     road = RandomRoad(roughness="C", velocity=20.0)
     car = HalfCar()
     delay = (car.a + car.b) / 20.0
-    B = np.zeros((1, 1, 2))
-    B[0, 0] = [1.0, 0.0]  # picks the front height
     nodes = np.array([0.2, 0.3, 0.8, 8 / 9, 1.0, 1.0])
-    front = _RoadForcing(road, 20.0, (0.0, delay), None, B, nodes)
-    B_rear = np.zeros((1, 1, 2))
-    B_rear[0, 0] = [0.0, 1.0]
-    rear = _RoadForcing(road, 20.0, (0.0, delay), None, B_rear, nodes)
+    forcing = _RoadForcing(road, 20.0, (0.0, delay), None, nodes)
     steps = np.random.default_rng(0).uniform(1e-4, 8e-3, 1000)
     t, worst = 0.0, 0.0
     for h in steps:
         times = t + nodes * h
+        heights = forcing(t, h)  # (nodes, tyres)
         worst = max(
             worst,
-            np.abs(front(t, h)[:, 0, 0] - road.at_time(times)).max(),
-            np.abs(rear(t, h)[:, 0, 0] - road.at_time(times, delay=delay)).max(),
+            np.abs(heights[:, 0] - road.at_time(times)).max(),
+            np.abs(heights[:, 1] - road.at_time(times, delay=delay)).max(),
         )
         t = t + h
     assert worst < 1e-14  # m, against heights of about 1e-2 m

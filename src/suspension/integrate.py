@@ -58,6 +58,8 @@ __all__ = [
     "solve_fixed",
     "solve_rk45",
     "solve_rk45_batch",
+    "solve_rk45_linear",
+    "linear_step_coefficients",
 ]
 
 #: The step-size controller multiplies the asymptotically optimal step by this safety factor.
@@ -762,6 +764,78 @@ def _batch_initial_step(rhs, t0, y0, f0, t_bound, error_order, rtol, atol, max_s
     return float(min(100.0 * h0, h1.min(), interval, max_step))
 
 
+def _check_batch(fun, t_span, y0, t_eval, rtol, atol, max_step, max_attempts):
+    """The checked arguments of a batch integrator: ``t0, t1, y, t_eval, rtol, atol, ...``."""
+    t0, t1, _ = _check_problem(fun, t_span, [0.0])
+    y = check.finite_array("y0", y0)
+    if y.ndim != 2 or y.size == 0:
+        raise ValueError(f"y0 must be an (N, n) array, one row per system, got shape {y.shape}")
+    max_attempts = check.positive_int("max_attempts", max_attempts, minimum=1)
+    rtol = check.as_real("rtol", rtol)
+    if rtol < 100.0 * np.finfo(float).eps:
+        raise ValueError(f"rtol must be at least 100 * machine epsilon (2.2e-14), got {rtol!r}")
+    atol = check.finite_array("atol", atol)
+    if atol.shape not in ((), y.shape[1:]) or np.any(atol < 0.0):
+        raise ValueError(
+            f"atol must be a non-negative number or an array of shape {y.shape[1:]}, got {atol!r}"
+        )
+    if max_step != np.inf:
+        max_step = check.positive("max_step", max_step, "s")
+    if t_eval is not None:
+        t_eval = _check_t_eval(t_eval, t0, t1)
+    return t0, t1, y.copy(), t_eval, rtol, atol, max_step, max_attempts
+
+
+def _shared_step_loop(stages, t0, t1, y, h_abs, t_eval, rtol, atol, max_step, max_attempts):
+    """The adaptive loop of a batch: one shared step, accepted when every system's norm <= 1.
+
+    ``stages`` does the arithmetic of the method: ``stages.attempt(t, y, h) -> (y_new, error)``
+    for a step from ``t`` of size ``h``, then for the accepted attempt ``stages.dense(theta)``
+    (the states at ``t + theta h``, shape (m, N, n)) and ``stages.accept()``. Returns the
+    output times, the states (N, n_times, n), the accepted steps and the number rejected.
+    """
+    order = DORMAND_PRINCE.error_order
+    t = t0
+    out_t: list = [] if t_eval is not None else [np.array([t0])]
+    out_y: list = [] if t_eval is not None else [y[None]]
+    next_eval = 0
+    steps: list[float] = []
+    n_rejected = 0
+    while t < t1:
+        min_step = 10.0 * abs(math.nextafter(t, math.inf) - t)
+        h_abs = min(max(h_abs, min_step), max_step)
+        rejected = False
+        while True:
+            _check_attempt(len(steps) + n_rejected, max_attempts, t, t1, h_abs, min_step)
+            t_new = min(t + h_abs, t1)
+            h = t_new - t
+            y_new, error = stages.attempt(t, y, h)
+            norm = float(_batch_norms(error, y, y_new, rtol, atol).max())
+            if norm <= 1.0:
+                factor = step_factor(norm, order)
+                h_abs = h * (min(1.0, factor) if rejected else factor)
+                break
+            h_abs = h * step_factor(norm, order)
+            rejected = True
+            n_rejected += 1
+        if t_eval is None:
+            out_t.append(np.array([t_new]))
+            out_y.append(y_new[None])
+        else:
+            stop = int(np.searchsorted(t_eval, t_new, side="right"))
+            if stop > next_eval:
+                here = t_eval[next_eval:stop]
+                out_t.append(here)
+                out_y.append(stages.dense((here - t) / h))
+                next_eval = stop
+        stages.accept()
+        steps.append(h)
+        t, y = t_new, y_new
+    times = np.concatenate(out_t) if out_t else np.empty(0)
+    states = np.concatenate(out_y) if out_y else np.empty((0,) + y.shape)
+    return times, np.swapaxes(states, 0, 1), steps, n_rejected
+
+
 def solve_rk45_batch(
     fun: Callable,
     t_span,
@@ -784,7 +858,8 @@ def solve_rk45_batch(
     the steps of its hardest member, but each step is one vectorized operation on all of them.
 
     An input that depends on time only (a road) can be given apart as ``forcing``: it is
-    evaluated once per step attempt, at all its stage times together, for every system.
+    evaluated once per step attempt, at all its stage times together, for every system. For
+    linear systems :func:`solve_rk45_linear` takes the same steps several times faster.
 
     Parameters
     ----------
@@ -814,111 +889,82 @@ def solve_rk45_batch(
     """
     if not callable(fun) or (forcing is not None and not callable(forcing)):
         raise ValueError(f"fun (and forcing) must be callables, got {fun!r} and {forcing!r}")
-    t0, t1, _ = _check_problem(fun, t_span, [0.0])
-    y = check.finite_array("y0", y0)
-    if y.ndim != 2 or y.size == 0:
-        raise ValueError(f"y0 must be an (N, n) array, one row per system, got shape {y.shape}")
-    y = y.copy()
-    max_attempts = check.positive_int("max_attempts", max_attempts, minimum=1)
-    rtol = check.as_real("rtol", rtol)
-    if rtol < 100.0 * np.finfo(float).eps:
-        raise ValueError(f"rtol must be at least 100 * machine epsilon (2.2e-14), got {rtol!r}")
-    atol = check.finite_array("atol", atol)
-    if atol.shape not in ((), y.shape[1:]) or np.any(atol < 0.0):
-        raise ValueError(
-            f"atol must be a non-negative number or an array of shape {y.shape[1:]}, got {atol!r}"
-        )
-    if max_step != np.inf:
-        max_step = check.positive("max_step", max_step, "s")
-    if t_eval is not None:
-        t_eval = _check_t_eval(t_eval, t0, t1)
-    tableau = DORMAND_PRINCE
-    A, C, E, P = tableau.A, tableau.C, tableau.E, tableau.P
-    calls = 0
+    t0, t1, y, t_eval, rtol, atol, max_step, max_attempts = _check_batch(
+        fun, t_span, y0, t_eval, rtol, atol, max_step, max_attempts
+    )
+    stages = _FunctionStages(fun, forcing, y.shape)
+    first = stages.first_inputs(t0)
+    f = stages.rhs(t0, y, first[0])
+    h_abs = _batch_initial_step(
+        lambda t, Y: stages.rhs(t, Y, stages.inputs(t, 0.0)[0]),
+        t0,
+        y,
+        f,
+        t1,
+        DORMAND_PRINCE.error_order,
+        rtol,
+        atol,
+        max_step,
+    )
+    stages.f = f
+    times, states, steps, n_rejected = _shared_step_loop(
+        stages, t0, t1, y, h_abs, t_eval, rtol, atol, max_step, max_attempts
+    )
+    return _frozen_solution(times, states, stages.calls, len(steps), n_rejected, steps, "rk45")
 
-    def inputs(t, h):
-        if forcing is None:
-            return np.zeros((C.size - 1, 1, 1))
-        return forcing(t, h)  # broadcast when added to the stages
 
-    def rhs(t, Y, G):
-        nonlocal calls
-        calls += 1
-        value = fun(t, Y)
-        if calls == 1:  # checked once: the shape cannot change from call to call
+class _FunctionStages:
+    """Dormand-Prince stages of a batch ``dY/dt = fun(t, Y) + forcing``, for the shared loop."""
+
+    def __init__(self, fun, forcing, shape):
+        self.fun, self.forcing, self.shape = fun, forcing, shape
+        self.calls = 0
+        self.K = np.zeros((DORMAND_PRINCE.stages,) + shape)  # zeros: stages not yet computed
+        self.flat_K = self.K.reshape(self.K.shape[0], -1)  # a view: the stages as rows
+
+    def inputs(self, t, h):
+        if self.forcing is None:
+            return np.zeros((DORMAND_PRINCE.stages - 1, 1, 1))
+        return self.forcing(t, h)  # broadcast when added to the stages
+
+    def first_inputs(self, t0):
+        first = np.asarray(self.inputs(t0, 0.0), dtype=float)
+        try:
+            np.broadcast_shapes(first.shape, (DORMAND_PRINCE.stages - 1,) + self.shape)
+        except ValueError:
+            raise ValueError(
+                f"forcing(t, h) must return shape {(DORMAND_PRINCE.stages - 1,) + self.shape} "
+                f"(stages, N, n) or one broadcastable to it, got {first.shape}"
+            ) from None
+        return first
+
+    def rhs(self, t, Y, G):
+        self.calls += 1
+        value = self.fun(t, Y)
+        if self.calls == 1:  # checked once: the shape cannot change from call to call
             value = np.asarray(value, dtype=float)
             if value.shape != Y.shape:
                 raise ValueError(f"fun(t, Y) must return shape {Y.shape} like Y, got {value.shape}")
         return value + G
 
-    first_inputs = np.asarray(inputs(t0, 0.0), dtype=float)
-    try:
-        np.broadcast_shapes(first_inputs.shape, (C.size - 1,) + y.shape)
-    except ValueError:
-        raise ValueError(
-            f"forcing(t, h) must return shape {(C.size - 1,) + y.shape} (stages, N, n) or one "
-            f"broadcastable to it, got {first_inputs.shape}"
-        ) from None
-    f = rhs(t0, y, first_inputs[0])
-    h_abs = _batch_initial_step(
-        lambda t, Y: rhs(t, Y, inputs(t, 0.0)[0]),
-        t0,
-        y,
-        f,
-        t1,
-        tableau.error_order,
-        rtol,
-        atol,
-        max_step,
-    )
-    t = t0
-    out_t: list = [] if t_eval is not None else [np.array([t0])]
-    out_y: list = [] if t_eval is not None else [y[None]]
-    next_eval = 0
-    steps: list[float] = []
-    n_rejected = 0
-    K = np.zeros((tableau.stages,) + y.shape)  # zeros: stages not yet computed count 0
-    flat_K = K.reshape(K.shape[0], -1)  # a view: the stages as rows
-    while t < t1:
-        min_step = 10.0 * abs(math.nextafter(t, math.inf) - t)
-        h_abs = min(max(h_abs, min_step), max_step)
-        rejected = False
-        while True:
-            _check_attempt(len(steps) + n_rejected, max_attempts, t, t1, h_abs, min_step)
-            t_new = min(t + h_abs, t1)
-            h = t_new - t
-            y_new = _batch_step(fun, t, y, f, h, h * A, C, inputs(t, h), K, flat_K)
-            calls += K.shape[0] - 1
-            error = h * (E @ flat_K).reshape(y.shape)
-            norms = _batch_norms(error, y, y_new, rtol, atol)
-            norm = float(norms.max())
-            if norm <= 1.0:
-                factor = step_factor(norm, tableau.error_order)
-                h_abs = h * (min(1.0, factor) if rejected else factor)
-                break
-            h_abs = h * step_factor(norm, tableau.error_order)
-            rejected = True
-            n_rejected += 1
-        if t_eval is None:
-            out_t.append(np.array([t_new]))
-            out_y.append(y_new[None])
-        else:
-            stop = int(np.searchsorted(t_eval, t_new, side="right"))
-            if stop > next_eval:
-                here = t_eval[next_eval:stop]
-                powers = ((here - t) / h)[:, None] ** np.arange(1, P.shape[1] + 1)
-                Q = P.T @ flat_K  # (q, N n): the dense-output polynomials
-                out_t.append(here)
-                out_y.append(y + h * (powers @ Q).reshape((here.size,) + y.shape))
-                next_eval = stop
-        steps.append(h)
-        t, y, f = t_new, y_new, K[-1].copy()
+    def attempt(self, t, y, h):
+        tableau = DORMAND_PRINCE
+        y_new = _batch_step(
+            self.fun, t, y, self.f, h, h * tableau.A, tableau.C, self.inputs(t, h), self.K,
+            self.flat_K,
+        )  # fmt: skip
+        self.calls += self.K.shape[0] - 1
+        self.y, self.h = y, h
+        return y_new, h * (tableau.E @ self.flat_K).reshape(y.shape)
 
-    times = np.concatenate(out_t) if out_t else np.empty(0)
-    states = np.concatenate(out_y) if out_y else np.empty((0,) + y.shape)
-    return _frozen_solution(
-        times, np.swapaxes(states, 0, 1), calls, len(steps), n_rejected, steps, "rk45"
-    )
+    def dense(self, theta):
+        P = DORMAND_PRINCE.P
+        powers = theta[:, None] ** np.arange(1, P.shape[1] + 1)
+        Q = P.T @ self.flat_K  # (q, N n): the dense-output polynomials
+        return self.y + self.h * (powers @ Q).reshape((theta.size,) + self.y.shape)
+
+    def accept(self):
+        self.f = self.K[-1].copy()  # FSAL: the last stage is f(t_new, y_new)
 
 
 def _batch_step(fun, t, y, f, h, hA, C, G, K, flat_K):
@@ -935,3 +981,200 @@ def _batch_step(fun, t, y, f, h, hA, C, G, K, flat_K):
         K[i] = fun(t + C[i] * h, y_stage)
         K[i] += G[i - 1]
     return y_stage  # FSAL: the last stage is evaluated at the new solution
+
+
+# --------------------------------------------------------------------------------------------
+# Linear systems: the step as a polynomial in h A.
+# --------------------------------------------------------------------------------------------
+
+
+def linear_step_coefficients(tableau: ButcherTableau = DORMAND_PRINCE):
+    """The step of an explicit Runge-Kutta method on ``y' = A y + u(t)`` as polynomials in ``hA``.
+
+    With ``M = h A`` and ``v_l = h u(t + C[l] h)``, every scaled stage ``h K_i = M Y_i + v_i``
+    (``Y_i = y + sum_l A_il h K_l``) is a polynomial in ``M`` applied to ``y`` and the ``v_l``:
+
+        h K_i = sum_j a_ij M^j y + sum_j sum_l b_ijl M^j v_l,    j = 0 ... s,
+
+    and so is every combination ``sum_i w_i h K_i`` of the stages. This gives those of the
+    increment ``y_new - y`` (weights ``B``), the error estimate (``E``) and the dense-output
+    polynomials (the columns of ``P``).
+
+    Parameters
+    ----------
+    tableau : ButcherTableau
+        An embedded pair with dense output.
+
+    Returns
+    -------
+    a : ndarray, shape (2 + q, s + 1)
+        Rows: increment, error, then the ``q`` dense-output coefficients of ``theta**1 ...
+        theta**q``; column ``j`` multiplies ``M^j y``.
+    b : ndarray, shape (2 + q, s + 1, s)
+        ``b[r, j, l]`` multiplies ``M^j v_l``.
+    """
+    _check_adaptive_tableau(tableau, dense=True)
+    s = tableau.stages
+    a = np.zeros((s, s + 1))
+    b = np.zeros((s, s + 1, s))
+    for i in range(s):  # Y_i from the stages before it, then h K_i = M Y_i + v_i
+        Y_a = tableau.A[i] @ a
+        Y_a[0] += 1.0
+        Y_b = np.tensordot(tableau.A[i], b, 1)
+        a[i, 1:], b[i, 1:] = Y_a[:-1], Y_b[:-1]  # Y_i has degree i - 1 < s: nothing dropped
+        b[i, 0, i] = 1.0
+    weights = np.vstack([tableau.B, tableau.E, tableau.P.T])
+    return weights @ a, np.tensordot(weights, b, 1)
+
+
+_LINEAR_A, _LINEAR_B = linear_step_coefficients()
+
+
+def solve_rk45_linear(
+    A,
+    B,
+    inputs: Callable,
+    t_span,
+    y0,
+    t_eval=None,
+    rtol: float = 1e-6,
+    atol=1e-9,
+    max_step: float = np.inf,
+    *,
+    max_attempts: int = MAX_ATTEMPTS,
+) -> Solution:
+    """Integrate N linear systems ``x_i' = A_i x_i + B_i u(t)`` together by Dormand-Prince 5(4).
+
+    The method, the controller and the shared step of :func:`solve_rk45_batch`, with the
+    arithmetic of a linear system: a Runge-Kutta step on ``x' = A x + B u`` is a polynomial in
+    ``h A`` applied to ``x`` and to ``h B u`` at the stage times
+    (:func:`linear_step_coefficients`). The powers ``A^j x`` (``j = 0 ... 7``) of every
+    system are one product with the precomputed powers of ``A`` per accepted step, the same for
+    every attempt from it; an attempt is then two small products for the new state and its
+    error estimate, instead of six evaluations of the right-hand side. The results equal those
+    of :func:`solve_rk45_batch` up to rounding (the sums are formed in another order), with
+    the same steps.
+
+    Parameters
+    ----------
+    A : array_like, shape (N, n, n)
+        State matrices, one per system (1/s, 1/s^2 ... in the units of the state).
+    B : array_like, shape (N, n, m)
+        Input matrices.
+    inputs : callable
+        ``inputs(t, h) -> U``, the input ``u`` (shared by all systems) at the stage times
+        ``t + C[1:] h`` of a step from ``t`` of size ``h`` (``h = 0`` asks for ``t`` in row
+        0), shape (s - 1, m).
+    t_span, y0, t_eval, rtol, atol, max_step, max_attempts
+        As in :func:`solve_rk45_batch`; ``y0`` of shape (N, n).
+
+    Returns
+    -------
+    Solution
+        As :func:`solve_rk45_batch`, ``nfev`` counting the equivalent evaluations.
+    """
+    if not callable(inputs):
+        raise ValueError(f"inputs must be a callable inputs(t, h), got {inputs!r}")
+    t0, t1, y, t_eval, rtol, atol, max_step, max_attempts = _check_batch(
+        inputs, t_span, y0, t_eval, rtol, atol, max_step, max_attempts
+    )
+    A, B = check.finite_array("A", A), check.finite_array("B", B)
+    N, n = y.shape
+    if A.shape != (N, n, n) or B.ndim != 3 or B.shape[:2] != (N, n):
+        raise ValueError(
+            f"A and B must have shapes {(N, n, n)} and {(N, n)} + (m,) for y0 of shape {y.shape}, "
+            f"got {A.shape} and {B.shape}"
+        )
+    stages = _LinearStages(A, B, inputs)
+    u0 = stages.check_inputs(t0)
+
+    def rhs(t, Y, u):
+        return np.matmul(A, Y[:, :, None])[:, :, 0] + B @ u
+
+    f = rhs(t0, y, u0)
+    h_abs = _batch_initial_step(
+        lambda t, Y: rhs(t, Y, np.asarray(inputs(t, 0.0), dtype=float)[0]),
+        t0,
+        y,
+        f,
+        t1,
+        DORMAND_PRINCE.error_order,
+        rtol,
+        atol,
+        max_step,
+    )
+    stages.start(y, u0)
+    times, states, steps, n_rejected = _shared_step_loop(
+        stages, t0, t1, y, h_abs, t_eval, rtol, atol, max_step, max_attempts
+    )
+    nfev = 2 + (DORMAND_PRINCE.stages - 1) * (len(steps) + n_rejected)  # as solve_rk45_batch
+    return _frozen_solution(times, states, nfev, len(steps), n_rejected, steps, "rk45")
+
+
+class _LinearStages:
+    """Dormand-Prince steps of ``x' = A x + B u(t)`` by :func:`linear_step_coefficients`.
+
+    Per system the powers ``A^j`` (``j = 0 ... J - 1``) and ``A^j B``, kept as one matrix
+    ``basis`` of shape (J + J m, N n): rows ``A^j x`` (renewed at every accepted step), then
+    the rows ``(A^j B)[:, :, k]``. Any combination ``sum_j c_j h^j A^j x + sum_j A^j B d_j`` of
+    a step, for all systems, is then a single product ``[c, d] @ basis``.
+    """
+
+    def __init__(self, A, B, inputs):
+        N, n, m = B.shape
+        J = DORMAND_PRINCE.stages + 1
+        powers = np.empty((N, J, n, n))
+        powers[:, 0] = np.eye(n)
+        for j in range(1, J):
+            powers[:, j] = powers[:, j - 1] @ A
+        # row form, x (1, n) @ (n, J n): entries (j, r) of A^j x
+        self.powers_T = np.ascontiguousarray(np.transpose(powers, (0, 3, 1, 2))).reshape(
+            N, n, J * n
+        )
+        self.basis = np.empty((J + J * m, N * n))
+        # (A^j B)[N, r, k] in rows (j, k), columns (N, r)
+        self.basis[J:] = np.transpose(powers @ B[:, None], (1, 3, 0, 2)).reshape(J * m, N * n)
+        self.state_rows = self.basis[:J].reshape(J, N, n)  # a view: A^j x, filled by start()
+        self.inputs = inputs
+        self.exponents = np.arange(J, dtype=float)
+        self.U = np.empty((DORMAND_PRINCE.stages, m))
+        self.shape, self.J = (N, n), J
+
+    def check_inputs(self, t0):
+        first = np.asarray(self.inputs(t0, 0.0), dtype=float)
+        expected = (DORMAND_PRINCE.stages - 1, self.U.shape[1])
+        if first.shape != expected:
+            raise ValueError(
+                f"inputs(t, h) must return shape {expected} (stages, m), got {first.shape}"
+            )
+        return first[0]
+
+    def start(self, y, u0):
+        N, n = self.shape
+        Z = np.matmul(y[:, None, :], self.powers_T).reshape(N, self.J, n)
+        self.state_rows[...] = Z.transpose(1, 0, 2)
+        self.U[0] = u0
+
+    def _combine(self, a, b, h):
+        """``sum_j a_rj h^j A^j x + sum_j A^j B (h^(j+1) sum_l b_rjl u_l)``: shape (r, N, n)."""
+        scale = h**self.exponents
+        drive = (b @ self.U) * (h * scale)[:, None]  # (r, J, m)
+        coefficients = np.concatenate([a * scale, drive.reshape(len(a), -1)], axis=1)
+        return (coefficients @ self.basis).reshape(len(a), *self.shape)
+
+    def attempt(self, t, y, h):
+        self.U[1:] = self.inputs(t, h)
+        self.y, self.h = y, h
+        step = self._combine(_LINEAR_A[:2], _LINEAR_B[:2], h)
+        self.y_new = y + step[0]
+        return self.y_new, step[1]
+
+    def dense(self, theta):
+        powers = theta[:, None] ** np.arange(1, _LINEAR_A.shape[0] - 1)  # (m, q)
+        a = powers @ _LINEAR_A[2:]
+        b = np.tensordot(powers, _LINEAR_B[2:], 1)
+        return self.y[None] + self._combine(a, b, self.h)
+
+    def accept(self):
+        self.U[0] = self.U[-1]  # the input at the new time: the last stage's
+        self.start(self.y_new, self.U[0])

@@ -13,7 +13,7 @@ Methods
 ``"rk45"``
     The package's own adaptive Dormand-Prince integrator (:func:`suspension.integrate.solve_rk45`)
     with ``rtol`` and ``atol``, output at the sample times by its dense output. A batch of
-    designs is integrated together, with a shared step (:func:`solve_rk45_batch`).
+    designs is integrated together, with a shared step (:func:`solve_rk45_linear`).
 ``"scipy"``
     ``scipy.integrate.solve_ivp(method="RK45")`` with the same tolerances, for comparison.
 ``"exact"``
@@ -47,7 +47,7 @@ import scipy.linalg
 
 from suspension import _validation as check
 from suspension.comfort import check_weighting, max_dt, wk_filter, wk_outputs
-from suspension.integrate import DORMAND_PRINCE, solve_rk45, solve_rk45_batch
+from suspension.integrate import DORMAND_PRINCE, solve_rk45, solve_rk45_linear
 from suspension.vehicle import as_vehicle
 
 __all__ = ["SimulationResult", "simulate", "foh_discretization", "METHODS"]
@@ -208,27 +208,24 @@ def _exact_states(A, B, q, dt):
     return states
 
 
-def _batch_rk45_states(A, B, road_forcing, t, rtol, atol, max_step=np.inf):
+def _batch_rk45_states(A, B, road_inputs, t, rtol, atol, max_step=np.inf):
     """States of every design by the package's RK45, all designs together (shared steps).
 
-    ``x' = A x + B q(t)``: the road term ``B q`` comes from ``road_forcing`` once per step
-    attempt for all stage times and designs (:func:`suspension.integrate.solve_rk45_batch`).
+    ``x' = A x + B q(t)``: the road heights ``q`` come from ``road_inputs`` once per step
+    attempt for all stage times, shared by the designs
+    (:func:`suspension.integrate.solve_rk45_linear`).
     """
     N, n = A.shape[0], A.shape[1]
-    A_T = np.ascontiguousarray(np.swapaxes(A, 1, 2))  # row-vector form: x A^T
-
-    def state_part(time, x):
-        return np.matmul(x[:, None, :], A_T)[:, 0]
-
-    solution = solve_rk45_batch(
-        state_part,
+    solution = solve_rk45_linear(
+        A,
+        B,
+        road_inputs,
         (t[0], t[-1]),
         np.zeros((N, n)),
         t_eval=t,
         rtol=rtol,
         atol=atol,
         max_step=max_step,
-        forcing=road_forcing,
     )
     cost = {
         "nfev": solution.nfev * N,
@@ -239,7 +236,7 @@ def _batch_rk45_states(A, B, road_forcing, t, rtol, atol, max_step=np.inf):
 
 
 class _RoadForcing:
-    """``B q`` at the stage times ``t + c h`` of a step, every design: ``forcing(t, h)``.
+    """The road heights ``q`` (m) at the stage times ``t + c h`` of a step: ``forcing(t, h)``.
 
     A road made of harmonics (``wavenumbers``, ``amplitudes``, ``phases``; a RandomRoad's
     ``harmonics``) is summed by angle addition: with ``alpha_i = omega_i t + phi_i`` (per tyre,
@@ -257,9 +254,7 @@ class _RoadForcing:
 
     RESYNC = 128
 
-    def __init__(self, road, velocity, delays, heights, B, nodes):
-        self.shape = (len(nodes),) + B.shape[:2]
-        self.B_rows = np.ascontiguousarray(np.transpose(B, (2, 0, 1))).reshape(B.shape[2], -1)
+    def __init__(self, road, velocity, delays, heights, nodes):
         self.nodes, self.index = np.unique(np.asarray(nodes, dtype=float), return_inverse=True)
         dopri = np.array([0.2, 0.3, 0.8, 8.0 / 9.0, 1.0])
         self.dopri_nodes = self.nodes.shape == dopri.shape and bool(
@@ -287,7 +282,7 @@ class _RoadForcing:
 
     def __call__(self, t, h):
         if not self.harmonic:
-            return self._times_B(self.heights(t + self.nodes * h))
+            return self.heights(t + self.nodes * h)[self.index]
         if t != self.t:
             advanced = (
                 self.last_h is not None
@@ -301,7 +296,7 @@ class _RoadForcing:
                 self._anchor(t)
         self.last_h = h
         self.last_rotations = self._rotations(h)
-        return self._times_B((self.last_rotations @ self.phasors).real)  # heights (times, tyres)
+        return (self.last_rotations @ self.phasors).real[self.index]  # heights (times, tyres)
 
     def _rotations(self, h):
         """``exp(j omega c h)`` for the distinct nodes ``c``, shape (nodes, harmonics).
@@ -321,10 +316,6 @@ class _RoadForcing:
         np.multiply(out[2], out[0], out=out[4])  # 10/10
         np.multiply(out[4], np.exp((-h / 9.0) * self.j_omega), out=out[3])  # 1 - 1/9
         return out
-
-    def _times_B(self, q):
-        """``B q`` for every design at every stage: (stages, N, n) from heights (times, m)."""
-        return (q[self.index] @ self.B_rows).reshape(self.shape)
 
 
 def _integrate_states(method, A, B, heights, t, rtol, atol, max_step=np.inf):
@@ -427,7 +418,7 @@ def simulate(
         Rows of ``parameters`` values replacing those of the car (by default ``(k3, k4, c1,
         c2)`` in N/m, N/m, N s/m, N s/m for a half-car). ``"exact"`` runs them all together
         (vectorized recursion); ``"rk45"`` too, with one step size shared by all designs and
-        controlled by the worst of them (:func:`suspension.integrate.solve_rk45_batch`): every
+        controlled by the worst of them (:func:`suspension.integrate.solve_rk45_linear`): every
         output then lies within ``1e-4`` of its peak, and every RMS within ``1e-5``
         (relative), of the design's own integration at the default tolerances (tested against
         ``"scipy"``). ``"scipy"`` runs the designs one after another, as does ``"rk45"`` for
@@ -488,7 +479,7 @@ def simulate(
         states = _exact_states(A, B, q, dt)
         cost = {"steps": (t.size - 1) * A.shape[0]}
     elif method == "rk45" and vehicle.batched and shared:
-        forcing = _RoadForcing(road, velocity, delays[0], heights[0], B, DORMAND_PRINCE.C[1:])
+        forcing = _RoadForcing(road, velocity, delays[0], heights[0], DORMAND_PRINCE.C[1:])
         states, cost = _batch_rk45_states(A, B, forcing, t, rtol, atol, max_step)
     else:
         states, cost = _integrate_states(method, A, B, heights, t, rtol, atol, max_step)
