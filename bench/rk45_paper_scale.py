@@ -28,7 +28,6 @@ Usage::
 from __future__ import annotations
 
 import argparse
-import json
 import os
 import resource
 import subprocess
@@ -41,6 +40,7 @@ import numpy as np
 from suspension.half_car import HalfCar
 from suspension.objectives import objective_matrix
 from suspension.problem import default_bounds
+from suspension.results import read_json
 from suspension.road import RandomRoad
 from suspension.simulation import simulate
 
@@ -72,15 +72,14 @@ def run_cli(generations: int, folder: str) -> tuple[float, dict]:
     seconds = time.perf_counter() - start
     cpu_after = resource.getrusage(resource.RUSAGE_CHILDREN)
     cpu = (cpu_after.ru_utime - cpu_before.ru_utime) + (cpu_after.ru_stime - cpu_before.ru_stime)
-    with open(os.path.join(folder, "results.json")) as handle:
-        return seconds, cpu, json.load(handle)
+    return seconds, cpu, read_json(os.path.join(folder, "results.json"))
 
 
 def check_front(record: dict, n_check: int) -> tuple[float, int]:
     """Largest relative difference, batch RK45 objectives vs per-design solve_ivp."""
     car, road = HalfCar(), RandomRoad(roughness="C", velocity=20.0)
     last = record["generations"][-1]
-    X, F = np.asarray(last["X"]), np.asarray(last["F"])
+    X, F = np.asarray(last.X), np.asarray(last.F)
     rows = np.linspace(0, len(X) - 1, min(n_check, len(X))).astype(int)
     reference = objective_matrix(X[rows], car, road, method="scipy", duration=DURATION, dt=DT)
     return float(np.max(np.abs(F[rows] / reference - 1.0))), rows.size

@@ -10,6 +10,7 @@ import scipy.linalg
 from suspension.comfort import wk_magnitude
 from suspension.frequency import rms_response
 from suspension.half_car import HalfCar
+from suspension.integrate import DORMAND_PRINCE
 from suspension.problem import default_bounds
 from suspension.quarter_car import QuarterCar
 from suspension.road import BumpRoad, HarmonicRoad, RandomRoad
@@ -204,6 +205,19 @@ def test_road_forcing_by_angle_addition_equals_the_road():
         )
         t = t + h
     assert worst < 1e-14  # m, against heights of about 1e-2 m
+
+
+@pytest.mark.parametrize("count", [1, 2, 7, 2001])
+def test_road_on_the_output_grid_by_blocks_equals_the_road(count):
+    # simulate's road heights at k dt: one product of (blocks, harmonics) @ (harmonics, b)
+    road = RandomRoad(roughness="C", velocity=20.0)
+    delay = (HalfCar().a + HalfCar().b) / 20.0
+    forcing = _RoadForcing(road, 20.0, (0.0, delay), None, DORMAND_PRINCE.C[1:])
+    t = 0.005 * np.arange(count)
+    heights = forcing.on_grid(0.005, count)
+    assert heights.shape == (count, 2)
+    np.testing.assert_allclose(heights[:, 0], road.at_time(t), rtol=0, atol=1e-14)
+    np.testing.assert_allclose(heights[:, 1], road.at_time(t, delay=delay), rtol=0, atol=1e-14)
 
 
 @pytest.mark.parametrize("car", [QuarterCar(), HalfCar()], ids=["quarter", "half"])

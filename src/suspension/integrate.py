@@ -29,6 +29,7 @@ Math.* 6 (1980) 19-26.
 
 from __future__ import annotations
 
+import bisect
 import math
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -734,8 +735,18 @@ def _check_adaptive_tableau(tableau, dense: bool) -> None:
 
 def _batch_norms(error: np.ndarray, y: np.ndarray, y_new: np.ndarray, rtol: float, atol):
     """:func:`error_norm` of every system of a batch at once: shape (N,) from (N, n) arrays."""
-    scaled = error / (atol + np.maximum(np.abs(y), np.abs(y_new)) * rtol)
-    return np.sqrt(np.add.reduce(scaled * scaled, axis=1) / y.shape[1])
+    return np.sqrt(_batch_squares(error, np.abs(y), y_new, rtol, atol) / y.shape[1])
+
+
+def _batch_squares(error, abs_y, y_new, rtol, atol):
+    """The sums of squares of :func:`_batch_norms` (N,), from ``|y|`` and in fewer passes."""
+    scaled = np.abs(y_new)
+    np.maximum(scaled, abs_y, out=scaled)
+    scaled *= rtol
+    scaled += atol
+    np.divide(error, scaled, out=scaled)
+    np.square(scaled, out=scaled)
+    return np.add.reduce(scaled, axis=1)
 
 
 def _batch_initial_step(rhs, t0, y0, f0, t_bound, error_order, rtol, atol, max_step) -> float:
@@ -794,7 +805,8 @@ def _shared_step_loop(stages, t0, t1, y, h_abs, t_eval, rtol, atol, max_step, ma
     (the states at ``t + theta h``, shape (m, N, n)) and ``stages.accept()``. Returns the
     output times, the states (N, n_times, n), the accepted steps and the number rejected.
     """
-    order = DORMAND_PRINCE.error_order
+    order, n = DORMAND_PRINCE.error_order, y.shape[1]
+    eval_times = [] if t_eval is None else t_eval.tolist()
     t = t0
     out_t: list = [] if t_eval is not None else [np.array([t0])]
     out_y: list = [] if t_eval is not None else [y[None]]
@@ -805,12 +817,13 @@ def _shared_step_loop(stages, t0, t1, y, h_abs, t_eval, rtol, atol, max_step, ma
         min_step = 10.0 * abs(math.nextafter(t, math.inf) - t)
         h_abs = min(max(h_abs, min_step), max_step)
         rejected = False
+        abs_y = np.abs(y)
         while True:
             _check_attempt(len(steps) + n_rejected, max_attempts, t, t1, h_abs, min_step)
             t_new = min(t + h_abs, t1)
             h = t_new - t
             y_new, error = stages.attempt(t, y, h)
-            norm = float(_batch_norms(error, y, y_new, rtol, atol).max())
+            norm = math.sqrt(float(_batch_squares(error, abs_y, y_new, rtol, atol).max()) / n)
             if norm <= 1.0:
                 factor = step_factor(norm, order)
                 h_abs = h * (min(1.0, factor) if rejected else factor)
@@ -822,7 +835,7 @@ def _shared_step_loop(stages, t0, t1, y, h_abs, t_eval, rtol, atol, max_step, ma
             out_t.append(np.array([t_new]))
             out_y.append(y_new[None])
         else:
-            stop = int(np.searchsorted(t_eval, t_new, side="right"))
+            stop = bisect.bisect_right(eval_times, t_new, next_eval)
             if stop > next_eval:
                 here = t_eval[next_eval:stop]
                 out_t.append(here)
@@ -1137,6 +1150,8 @@ class _LinearStages:
         self.state_rows = self.basis[:J].reshape(J, N, n)  # a view: A^j x, filled by start()
         self.inputs = inputs
         self.exponents = np.arange(J, dtype=float)
+        self.dense_exponents = np.arange(1.0, _LINEAR_A.shape[0] - 1)
+        self.dense_b = _LINEAR_B[2:].reshape(_LINEAR_A.shape[0] - 2, -1)
         self.U = np.empty((DORMAND_PRINCE.stages, m))
         self.shape, self.J = (N, n), J
 
@@ -1156,24 +1171,30 @@ class _LinearStages:
         self.U[0] = u0
 
     def _combine(self, a, b, h):
-        """``sum_j a_rj h^j A^j x + sum_j A^j B (h^(j+1) sum_l b_rjl u_l)``: shape (r, N, n)."""
+        """``sum_j a_rj h^j A^j x + sum_j A^j B (h^(j+1) sum_l b_rjl u_l)``: shape (r, N n).
+
+        ``a`` of shape (r, J), ``b`` (r, J, s).
+        """
+        r, J = a.shape
         scale = h**self.exponents
-        drive = (b @ self.U) * (h * scale)[:, None]  # (r, J, m)
-        coefficients = np.concatenate([a * scale, drive.reshape(len(a), -1)], axis=1)
-        return (coefficients @ self.basis).reshape(len(a), *self.shape)
+        coefficients = np.empty((r, self.basis.shape[0]))
+        np.multiply(a, scale, out=coefficients[:, :J])
+        scale *= h
+        np.multiply(b @ self.U, scale[:, None], out=coefficients[:, J:].reshape(r, J, -1))
+        return coefficients @ self.basis
 
     def attempt(self, t, y, h):
         self.U[1:] = self.inputs(t, h)
         self.y, self.h = y, h
-        step = self._combine(_LINEAR_A[:2], _LINEAR_B[:2], h)
+        step = self._combine(_LINEAR_A[:2], _LINEAR_B[:2], h).reshape(2, *self.shape)
         self.y_new = y + step[0]
         return self.y_new, step[1]
 
     def dense(self, theta):
-        powers = theta[:, None] ** np.arange(1, _LINEAR_A.shape[0] - 1)  # (m, q)
+        powers = theta[:, None] ** self.dense_exponents  # (m, q)
         a = powers @ _LINEAR_A[2:]
-        b = np.tensordot(powers, _LINEAR_B[2:], 1)
-        return self.y[None] + self._combine(a, b, self.h)
+        b = (powers @ self.dense_b).reshape(theta.size, self.J, -1)
+        return self.y + self._combine(a, b, self.h).reshape(theta.size, *self.shape)
 
     def accept(self):
         self.U[0] = self.U[-1]  # the input at the new time: the last stage's

@@ -37,6 +37,7 @@ be zero at ``t = 0``: the first second or so of any run is a transient from rest
 
 from __future__ import annotations
 
+import math
 from collections.abc import Mapping
 from dataclasses import dataclass
 from types import MappingProxyType
@@ -277,7 +278,7 @@ class _RoadForcing:
 
     def _anchor(self, t):
         alpha = self.omega * t + self.phase  # (tyres, harmonics)
-        self.phasors = (self.amplitude * np.cos(alpha) + 1j * (self.amplitude * np.sin(alpha))).T
+        self.phasors = self.amplitude * np.cos(alpha) + 1j * (self.amplitude * np.sin(alpha))
         self.t, self.advances = t, 0
 
     def __call__(self, t, h):
@@ -290,31 +291,59 @@ class _RoadForcing:
                 and abs(t - self.t - self.last_h) <= 1e-12 * max(1.0, abs(t))
             )
             if advanced:  # rotate by omega * (the step just taken): the node c = 1
-                self.phasors = self.phasors * self.last_rotations[-1][:, None]
+                self.phasors *= np.conj(self.last_rotations[-1])
                 self.t, self.advances = t, self.advances + 1
             else:
                 self._anchor(t)
         self.last_h = h
         self.last_rotations = self._rotations(h)
-        return (self.last_rotations @ self.phasors).real[self.index]  # heights (times, tyres)
+        # Re(conj(r) z) = r.real z.real + r.imag z.imag: one real product of the interleaved
+        # (real, imaginary) views, (nodes, 2 harmonics) @ (2 harmonics, tyres)
+        heights = self.last_rotations.view(float) @ self.phasors.view(float).T
+        return heights[self.index]  # (times, tyres)
+
+    def on_grid(self, dt, count):
+        """Heights at the times ``k dt`` (s), ``k = 0 ... count - 1``: shape (count, tyres), m.
+
+        With ``k = a b + r`` (``b`` about ``sqrt(count)``), ``exp(j omega k dt)`` is
+        ``exp(j omega a b dt) exp(j omega r dt)``, so the heights of all tyres are the real part
+        of one product ``(tyres a, harmonics) @ (harmonics, b)``: about ``count / b`` times
+        fewer cosines than summing the harmonics at every time. Equal to ``road.at_time`` to
+        about 1e-15 m.
+        """
+        if not self.harmonic:
+            return self.heights(dt * np.arange(count))
+        b = max(1, math.isqrt(count - 1) + 1)
+        blocks = -(-count // b)
+        alpha = (
+            np.multiply.outer(dt * b * np.arange(blocks), self.omega)[None] + self.phase[:, None]
+        )
+        starts = (self.amplitude * np.exp(1j * alpha)).reshape(-1, self.omega.size)
+        within = np.exp(1j * np.multiply.outer(self.omega, dt * np.arange(b)))
+        heights = (starts @ within).real.reshape(len(self.phase), blocks * b)
+        return heights[:, :count].T
 
     def _rotations(self, h):
-        """``exp(j omega c h)`` for the distinct nodes ``c``, shape (nodes, harmonics).
+        """``exp(-j omega c h)`` (conjugated) for the distinct nodes ``c``: (nodes, harmonics).
 
-        For Dormand-Prince's nodes 1/5, 3/10, 4/5, 8/9, 1 from two exponentials only,
-        ``exp(j omega h / 10)`` and ``exp(-j omega h / 9)``, by products (three times faster,
-        equal to about 1e-15).
+        For Dormand-Prince's nodes 1/5, 3/10, 4/5, 8/9, 1 from two rotations only,
+        ``exp(-j omega h / 10)`` and ``exp(j omega h / 9)`` (a cosine and a sine each), by
+        products (three times faster than an exponential per node, equal to about 1e-15).
         """
         if not self.dopri_nodes:
-            return np.exp(np.multiply.outer(self.nodes * h, self.j_omega))
-        tenth = np.exp((0.1 * h) * self.j_omega)
-        out = np.empty((5, tenth.size), dtype=complex)
+            return np.exp(np.multiply.outer(self.nodes * -h, self.j_omega))
+        out = np.empty((5, self.omega.size), dtype=complex)
+        ninth, tenth = out[3], out[4]  # scratch rows, overwritten last
+        for row, angle in ((tenth, -0.1 * h), (ninth, h / 9.0)):
+            np.multiply(self.omega, angle, out=row.real)
+            np.sin(row.real, out=row.imag)
+            np.cos(row.real, out=row.real)
         np.multiply(tenth, tenth, out=out[0])  # c = 2/10
         np.multiply(out[0], tenth, out=out[1])  # 3/10
         np.multiply(out[0], out[0], out=out[2])
         out[2] *= out[2]  # 8/10
         np.multiply(out[2], out[0], out=out[4])  # 10/10
-        np.multiply(out[4], np.exp((-h / 9.0) * self.j_omega), out=out[3])  # 1 - 1/9
+        np.multiply(ninth, out[4], out=out[3])  # 1 - 1/9
         return out
 
 
@@ -473,14 +502,17 @@ def simulate(
     shared = bool(np.all(delays == delays[:1]))
     heights = [_road_function(road, velocity, row) for row in (delays[:1] if shared else delays)]
     t = dt * np.arange(int(np.floor(duration / dt + 1e-9)) + 1)
-    q = np.stack([road_of(t) for road_of in heights])  # (N or 1, T, m)
+    roads = [
+        _RoadForcing(road, velocity, row, road_of, DORMAND_PRINCE.C[1:])
+        for row, road_of in zip(delays[:1] if shared else delays, heights)
+    ]
+    q = np.stack([road_of.on_grid(dt, t.size) for road_of in roads])  # (N or 1, T, m)
 
     if method == "exact":
         states = _exact_states(A, B, q, dt)
         cost = {"steps": (t.size - 1) * A.shape[0]}
     elif method == "rk45" and vehicle.batched and shared:
-        forcing = _RoadForcing(road, velocity, delays[0], heights[0], DORMAND_PRINCE.C[1:])
-        states, cost = _batch_rk45_states(A, B, forcing, t, rtol, atol, max_step)
+        states, cost = _batch_rk45_states(A, B, roads[0], t, rtol, atol, max_step)
     else:
         states, cost = _integrate_states(method, A, B, heights, t, rtol, atol, max_step)
 
