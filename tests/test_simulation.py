@@ -186,14 +186,18 @@ def test_batch_rk45_equals_per_design_solve_ivp_within_tolerance(road):
 
 
 def test_road_forcing_by_angle_addition_equals_the_road():
-    # The batch integrator's road term: heights at t + c h from those at t by rotations,
-    # carried over 1000 steps of varying size, against road.at_time itself.
+    # The batch integrator's road term: heights at t + c h by the road's Taylor series at t
+    # (or, for long steps, rotations), the phasors carried over 1000 steps of varying size,
+    # against road.at_time itself.
     road = RandomRoad(roughness="C", velocity=20.0)
     car = HalfCar()
     delay = (car.a + car.b) / 20.0
     nodes = np.array([0.2, 0.3, 0.8, 8 / 9, 1.0, 1.0])
     forcing = _RoadForcing(road, 20.0, (0.0, delay), None, nodes)
-    steps = np.random.default_rng(0).uniform(1e-4, 8e-3, 1000)
+    rng = np.random.default_rng(0)
+    steps = rng.uniform(1e-4, 8e-3, 1000)
+    steps[rng.choice(1000, 50, replace=False)] = 0.02  # longer than the series serves
+    assert 8e-3 < forcing.series_step < 0.02
     t, worst = 0.0, 0.0
     for h in steps:
         times = t + nodes * h

@@ -240,27 +240,27 @@ class _RoadForcing:
     """The road heights ``q`` (m) at the stage times ``t + c h`` of a step: ``forcing(t, h)``.
 
     A road made of harmonics (``wavenumbers``, ``amplitudes``, ``phases``; a RandomRoad's
-    ``harmonics``) is summed by angle addition: with ``alpha_i = omega_i t + phi_i`` (per tyre,
-    ``omega_i = 2 pi n_i v``, the rear phase shifted by ``omega_i`` times its delay) and the
-    phasors ``z_i = A_i exp(j alpha_i)``,
+    ``harmonics``) is ``q(t) = Re(sum_i z_i)`` with the phasors ``z_i = A_i exp(j alpha_i)``,
+    ``alpha_i = omega_i t + phi_i`` (per tyre, ``omega_i = 2 pi n_i v``, the rear phase shifted
+    by ``omega_i`` times its delay). Inside a step from ``t`` it is the Taylor series
 
-        sum_i A_i cos(alpha_i + omega_i c h) = Re(exp(j omega c h) @ z),
+        q(t + tau) = sum_k tau^k Re(sum_i (j omega_i)^k / k! z_i),    k < TERMS,
 
-    so only the small angles ``omega c h`` are evaluated each step (a sine or cosine of a small
-    angle is several times cheaper than of ``alpha``, which reaches thousands of radians), and
-    ``z`` moves on to the next step by the same rotation, recomputed directly every ``RESYNC``
-    steps so that rounding cannot accumulate. It agrees with ``road.at_time`` to about 1e-15 m.
-    Any other road is evaluated by ``heights(times)``.
+    whose coefficients (the road's derivatives at ``t`` over ``k!``) are one product per step;
+    every attempt then evaluates a polynomial at its stage times, with no cosine at all. The
+    series serves steps short enough for its remainder, ``(omega_max h)^TERMS / TERMS!`` of the
+    amplitudes, to be below round-off (about 8 ms for the paper's road at 20 m/s); a longer
+    step sums ``exp(j omega c h)`` directly. The phasors move on to the next step by the
+    rotation ``exp(j omega h)``, recomputed directly every ``RESYNC`` steps so that rounding
+    cannot accumulate. It agrees with ``road.at_time`` to about 1e-15 m. Any other road is
+    evaluated by ``heights(times)``.
     """
 
     RESYNC = 128
+    TERMS = 24
 
     def __init__(self, road, velocity, delays, heights, nodes):
         self.nodes, self.index = np.unique(np.asarray(nodes, dtype=float), return_inverse=True)
-        dopri = np.array([0.2, 0.3, 0.8, 8.0 / 9.0, 1.0])
-        self.dopri_nodes = self.nodes.shape == dopri.shape and bool(
-            np.all(np.abs(self.nodes - dopri) <= 1e-15)
-        )
         self.heights = heights
         harmonics = getattr(road, "harmonics", road)
         self.harmonic = all(
@@ -272,14 +272,22 @@ class _RoadForcing:
                 np.asarray(delays, dtype=float), self.omega
             )
             self.amplitude = np.asarray(harmonics.amplitudes, dtype=float)
-            self.j_omega = 1j * self.omega
+            terms = np.arange(self.TERMS)
+            factorials = np.array([float(math.factorial(k)) for k in terms])
+            series = (1j * self.omega) ** terms[:, None] / factorials[:, None]
+            # Re(a z) = [a.real, -a.imag] . [z.real, z.imag]: real products of interleaved views
+            self.series = np.ascontiguousarray(np.conj(series)).view(float)  # (terms, 2 H)
+            self.exponents = terms.astype(float)
+            fastest = float(np.max(np.abs(self.omega), initial=0.0))
+            reach = (1e-16 * math.factorial(self.TERMS)) ** (1.0 / self.TERMS)
+            self.series_step = reach / fastest if fastest > 0.0 else np.inf
         self.t = None
         self.last_h = None
 
     def _anchor(self, t):
         alpha = self.omega * t + self.phase  # (tyres, harmonics)
         self.phasors = self.amplitude * np.cos(alpha) + 1j * (self.amplitude * np.sin(alpha))
-        self.t, self.advances = t, 0
+        self.t, self.advances, self.coefficients = t, 0, None
 
     def __call__(self, t, h):
         if not self.harmonic:
@@ -290,16 +298,24 @@ class _RoadForcing:
                 and self.advances < self.RESYNC
                 and abs(t - self.t - self.last_h) <= 1e-12 * max(1.0, abs(t))
             )
-            if advanced:  # rotate by omega * (the step just taken): the node c = 1
-                self.phasors *= np.conj(self.last_rotations[-1])
-                self.t, self.advances = t, self.advances + 1
+            if advanced:  # rotate by omega * (the step just taken)
+                rotation = np.empty(self.omega.size, dtype=complex)
+                np.multiply(self.omega, self.last_h, out=rotation.real)
+                np.sin(rotation.real, out=rotation.imag)
+                np.cos(rotation.real, out=rotation.real)
+                self.phasors *= rotation
+                self.t, self.advances, self.coefficients = t, self.advances + 1, None
             else:
                 self._anchor(t)
         self.last_h = h
-        self.last_rotations = self._rotations(h)
-        # Re(conj(r) z) = r.real z.real + r.imag z.imag: one real product of the interleaved
-        # (real, imaginary) views, (nodes, 2 harmonics) @ (2 harmonics, tyres)
-        heights = self.last_rotations.view(float) @ self.phasors.view(float).T
+        phasors = self.phasors.view(float).T  # (2 harmonics, tyres), interleaved
+        if h <= self.series_step:
+            if self.coefficients is None:
+                self.coefficients = self.series @ phasors  # (terms, tyres)
+            heights = ((self.nodes * h)[:, None] ** self.exponents) @ self.coefficients
+        else:  # Re(exp(j omega c h) z) = Re(conj(r) z) with r = exp(-j omega c h)
+            rotations = np.exp(np.multiply.outer(self.nodes * -h, 1j * self.omega))
+            heights = rotations.view(float) @ phasors
         return heights[self.index]  # (times, tyres)
 
     def on_grid(self, dt, count):
@@ -322,29 +338,6 @@ class _RoadForcing:
         within = np.exp(1j * np.multiply.outer(self.omega, dt * np.arange(b)))
         heights = (starts @ within).real.reshape(len(self.phase), blocks * b)
         return heights[:, :count].T
-
-    def _rotations(self, h):
-        """``exp(-j omega c h)`` (conjugated) for the distinct nodes ``c``: (nodes, harmonics).
-
-        For Dormand-Prince's nodes 1/5, 3/10, 4/5, 8/9, 1 from two rotations only,
-        ``exp(-j omega h / 10)`` and ``exp(j omega h / 9)`` (a cosine and a sine each), by
-        products (three times faster than an exponential per node, equal to about 1e-15).
-        """
-        if not self.dopri_nodes:
-            return np.exp(np.multiply.outer(self.nodes * -h, self.j_omega))
-        out = np.empty((5, self.omega.size), dtype=complex)
-        ninth, tenth = out[3], out[4]  # scratch rows, overwritten last
-        for row, angle in ((tenth, -0.1 * h), (ninth, h / 9.0)):
-            np.multiply(self.omega, angle, out=row.real)
-            np.sin(row.real, out=row.imag)
-            np.cos(row.real, out=row.real)
-        np.multiply(tenth, tenth, out=out[0])  # c = 2/10
-        np.multiply(out[0], tenth, out=out[1])  # 3/10
-        np.multiply(out[0], out[0], out=out[2])
-        out[2] *= out[2]  # 8/10
-        np.multiply(out[2], out[0], out=out[4])  # 10/10
-        np.multiply(ninth, out[4], out=out[3])  # 1 - 1/9
-        return out
 
 
 def _integrate_states(method, A, B, heights, t, rtol, atol, max_step=np.inf):
