@@ -18,7 +18,11 @@ road, which a shared step evaluates once per step for all designs while per-desi
 need it at 100 different times; and the old way, one design after another, extrapolated to the
 10 000 designs of the run.
 
-Target: the whole run in under 60 s.
+Target: the whole run in under 60 s. The machine is shared, so the target is judged on the
+run's CPU time (user + system of the command, which runs in one thread); wall time and the load
+average are printed beside it. It also times one generation's batch by the generic function
+batch (``solve_rk45_batch``, six stage evaluations per attempt) against the linear batch that
+``simulate`` uses (``solve_rk45_linear``, the step as a polynomial in ``h A``), side by side.
 
 Usage::
 
@@ -38,11 +42,13 @@ import time
 import numpy as np
 
 from suspension.half_car import HalfCar
+from suspension.integrate import DORMAND_PRINCE, solve_rk45_batch, solve_rk45_linear
 from suspension.objectives import objective_matrix
 from suspension.problem import default_bounds
 from suspension.results import read_json
 from suspension.road import RandomRoad
-from suspension.simulation import simulate
+from suspension.simulation import _RoadForcing, simulate
+from suspension.vehicle import as_vehicle
 
 TIME_TARGET = 60.0
 RMS_TOLERANCE = 1e-5
@@ -85,13 +91,50 @@ def check_front(record: dict, n_check: int) -> tuple[float, int]:
     return float(np.max(np.abs(F[rows] / reference - 1.0))), rows.size
 
 
+def generic_against_linear(designs: np.ndarray) -> dict:
+    """One generation's batch by the function batch and by the linear batch, CPU seconds.
+
+    ``solve_rk45_batch`` evaluates ``x A^T + B q`` at six stages per attempt;
+    ``solve_rk45_linear`` (what simulate uses) takes the step as a polynomial in ``h A``. Both
+    with the same road forcing, tolerances and output grid.
+    """
+    car, road = HalfCar(), RandomRoad(roughness="C", velocity=20.0)
+    vehicle = as_vehicle(car, designs)
+    A, B, _, _ = vehicle.state_space_arrays()
+    A_T, B_T = np.swapaxes(A, 1, 2), np.swapaxes(B, 1, 2)
+    delays = vehicle.delays(road.velocity, True)[0]
+    t = DT * np.arange(round(DURATION / DT) + 1)
+    y0 = np.zeros(A.shape[:2])
+    seconds = {}
+    begin = time.process_time()
+    forcing = _RoadForcing(road, road.velocity, delays, None, DORMAND_PRINCE.C[1:])
+    generic = solve_rk45_batch(
+        lambda time, x: np.matmul(x[:, None, :], A_T)[:, 0],
+        (0.0, DURATION),
+        y0,
+        t_eval=t,
+        forcing=lambda time, h: np.swapaxes(forcing(time, h) @ B_T, 0, 1),
+    )
+    seconds["function"] = time.process_time() - begin
+    begin = time.process_time()
+    forcing = _RoadForcing(road, road.velocity, delays, None, DORMAND_PRINCE.C[1:])
+    linear = solve_rk45_linear(A, B, forcing, (0.0, DURATION), y0, t_eval=t)
+    seconds["linear"] = time.process_time() - begin
+    peak = np.abs(generic.y).max(axis=1, keepdims=True)
+    return dict(
+        seconds=seconds,
+        attempts=(generic.n_accepted + generic.n_rejected, linear.n_accepted + linear.n_rejected),
+        difference=float(np.max(np.abs(linear.y - generic.y) / peak)),
+    )
+
+
 def shared_against_per_design() -> dict:
     car, road = HalfCar(), RandomRoad(roughness="C", velocity=20.0)
     bounds = default_bounds(car)
     designs = bounds[:, 0] + np.random.default_rng(0).random((100, 4)) * np.ptp(bounds, axis=1)
-    start = time.perf_counter()
+    start = time.process_time()
     batch = simulate(car, road, None, DURATION, DT, method="rk45", designs=designs)
-    batch_seconds = time.perf_counter() - start
+    batch_seconds = time.process_time() - start
     shared_attempts = (batch.cost["n_accepted"] + batch.cost["n_rejected"]) // 100
     # Each design alone, by the one-design integrator (the old loop), on a sample of designs.
     sample = designs[::25]
@@ -121,6 +164,7 @@ def shared_against_per_design() -> dict:
             best = min(best, time.perf_counter() - begin)
         times[label] = best
     return dict(
+        arithmetic=generic_against_linear(designs),
         batch_seconds=batch_seconds,
         shared_attempts=shared_attempts,
         alone=alone,
@@ -161,7 +205,17 @@ def main(argv: list[str] | None = None) -> int:
     print("\none generation's 100 random designs, 10 s of road:")
     print(
         f"  shared step (batch): {choice['shared_attempts']} step attempts, "
-        f"{choice['batch_seconds']:.2f} s for all 100"
+        f"{choice['batch_seconds']:.2f} s CPU for all 100 (simulate)"
+    )
+    arithmetic = choice["arithmetic"]
+    seconds = arithmetic["seconds"]
+    print(
+        f"  the same batch by solve_rk45_batch (six evaluations of x A^T + B q per attempt): "
+        f"{seconds['function']:.2f} s CPU; by solve_rk45_linear (the step as a polynomial in "
+        f"h A, one product per attempt): {seconds['linear']:.2f} s CPU, "
+        f"{seconds['function'] / seconds['linear']:.1f}x; attempts {arithmetic['attempts'][0]} "
+        f"and {arithmetic['attempts'][1]}, states within {arithmetic['difference']:.0e} of "
+        "their peak"
     )
     print(
         f"  each design alone: {alone.min()}..{alone.max()} attempts (sample of {alone.size}); "
@@ -179,11 +233,11 @@ def main(argv: list[str] | None = None) -> int:
     )
     print(f"load average after: {os.getloadavg()[0]:.1f}")
 
-    time_ok = seconds < TIME_TARGET * args.generations / 100
+    time_ok = cpu < TIME_TARGET * args.generations / 100
     agree_ok = difference <= RMS_TOLERANCE
     print(
-        f"\nrun under {TIME_TARGET:g} s: {'met' if time_ok else 'NOT met'}; objectives within "
-        f"{RMS_TOLERANCE:g} of solve_ivp: {'met' if agree_ok else 'NOT met'}"
+        f"\nrun under {TIME_TARGET:g} s of CPU: {'met' if time_ok else 'NOT met'}; objectives "
+        f"within {RMS_TOLERANCE:g} of solve_ivp: {'met' if agree_ok else 'NOT met'}"
     )
     return 0 if time_ok and agree_ok else 1
 

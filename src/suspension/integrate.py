@@ -806,10 +806,11 @@ def _shared_step_loop(stages, t0, t1, y, h_abs, t_eval, rtol, atol, max_step, ma
     output times, the states (N, n_times, n), the accepted steps and the number rejected.
     """
     order, n = DORMAND_PRINCE.error_order, y.shape[1]
-    eval_times = [] if t_eval is None else t_eval.tolist()
+    if t_eval is not None:  # written in place: (N, times, n)
+        eval_times, states = t_eval.tolist(), np.empty((y.shape[0], t_eval.size, n))
     t = t0
-    out_t: list = [] if t_eval is not None else [np.array([t0])]
-    out_y: list = [] if t_eval is not None else [y[None]]
+    out_t: list = [np.array([t0])]
+    out_y: list = [y[None]]
     next_eval = 0
     steps: list[float] = []
     n_rejected = 0
@@ -837,16 +838,15 @@ def _shared_step_loop(stages, t0, t1, y, h_abs, t_eval, rtol, atol, max_step, ma
         else:
             stop = bisect.bisect_right(eval_times, t_new, next_eval)
             if stop > next_eval:
-                here = t_eval[next_eval:stop]
-                out_t.append(here)
-                out_y.append(stages.dense((here - t) / h))
+                theta = (t_eval[next_eval:stop] - t) / h
+                states[:, next_eval:stop] = np.swapaxes(stages.dense(theta), 0, 1)
                 next_eval = stop
         stages.accept()
         steps.append(h)
         t, y = t_new, y_new
-    times = np.concatenate(out_t) if out_t else np.empty(0)
-    states = np.concatenate(out_y) if out_y else np.empty((0,) + y.shape)
-    return times, np.swapaxes(states, 0, 1), steps, n_rejected
+    if t_eval is not None:
+        return t_eval, states, steps, n_rejected
+    return np.concatenate(out_t), np.swapaxes(np.concatenate(out_y), 0, 1), steps, n_rejected
 
 
 def solve_rk45_batch(
@@ -872,7 +872,7 @@ def solve_rk45_batch(
 
     An input that depends on time only (a road) can be given apart as ``forcing``: it is
     evaluated once per step attempt, at all its stage times together, for every system. For
-    linear systems :func:`solve_rk45_linear` takes the same steps several times faster.
+    linear systems :func:`solve_rk45_linear` takes the same steps faster.
 
     Parameters
     ----------
@@ -1063,10 +1063,13 @@ def solve_rk45_linear(
     ``h A`` applied to ``x`` and to ``h B u`` at the stage times
     (:func:`linear_step_coefficients`). The powers ``A^j x`` (``j = 0 ... 7``) of every
     system are one product with the precomputed powers of ``A`` per accepted step, the same for
-    every attempt from it; an attempt is then two small products for the new state and its
-    error estimate, instead of six evaluations of the right-hand side. The results equal those
-    of :func:`solve_rk45_batch` up to rounding (the sums are formed in another order), with
-    the same steps.
+    every attempt from it; an attempt is then a single product giving the new state and its
+    error estimate for all systems, instead of six evaluations of the right-hand side. The
+    results equal those of :func:`solve_rk45_batch` up to rounding (the sums are formed in
+    another order): the same number of steps, of sizes equal to about 1e-6 relative (the
+    controller carries the rounding of the error estimate on), states to about 1e-11 of their
+    peak (tested). The powers stay well scaled because an accepted step keeps ``h A`` inside
+    the method's stability region.
 
     Parameters
     ----------

@@ -233,7 +233,7 @@ def _batch_rk45_states(A, B, road_inputs, t, rtol, atol, max_step=np.inf):
         "n_accepted": solution.n_accepted * N,
         "n_rejected": solution.n_rejected * N,
     }
-    return np.array(solution.y), cost
+    return solution.y, cost
 
 
 class _RoadForcing:
@@ -278,6 +278,7 @@ class _RoadForcing:
             # Re(a z) = [a.real, -a.imag] . [z.real, z.imag]: real products of interleaved views
             self.series = np.ascontiguousarray(np.conj(series)).view(float)  # (terms, 2 H)
             self.exponents = terms.astype(float)
+            self.node_powers = self.nodes[:, None] ** self.exponents  # (nodes, terms)
             fastest = float(np.max(np.abs(self.omega), initial=0.0))
             reach = (1e-16 * math.factorial(self.TERMS)) ** (1.0 / self.TERMS)
             self.series_step = reach / fastest if fastest > 0.0 else np.inf
@@ -312,7 +313,7 @@ class _RoadForcing:
         if h <= self.series_step:
             if self.coefficients is None:
                 self.coefficients = self.series @ phasors  # (terms, tyres)
-            heights = ((self.nodes * h)[:, None] ** self.exponents) @ self.coefficients
+            heights = self.node_powers @ (self.coefficients * (h**self.exponents)[:, None])
         else:  # Re(exp(j omega c h) z) = Re(conj(r) z) with r = exp(-j omega c h)
             rotations = np.exp(np.multiply.outer(self.nodes * -h, 1j * self.omega))
             heights = rotations.view(float) @ phasors
