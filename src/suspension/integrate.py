@@ -1152,7 +1152,10 @@ class _LinearStages:
         self.basis[J:] = np.transpose(powers @ B[:, None], (1, 3, 0, 2)).reshape(J * m, N * n)
         self.state_rows = self.basis[:J].reshape(J, N, n)  # a view: A^j x, filled by start()
         self.inputs = inputs
-        self.exponents = np.arange(J, dtype=float)
+        # the power of h that multiplies each row of the basis: h^j for A^j x, h^(j+1) for A^j B
+        self.exponents = np.concatenate([np.arange(J), np.repeat(np.arange(1, J + 1), m)]) * 1.0
+        self.step_coefficients = np.empty((2, self.basis.shape[0]))
+        self.step_coefficients[:, :J] = _LINEAR_A[:2]
         self.dense_exponents = np.arange(1.0, _LINEAR_A.shape[0] - 1)
         self.dense_b = _LINEAR_B[2:].reshape(_LINEAR_A.shape[0] - 2, -1)
         self.U = np.empty((DORMAND_PRINCE.stages, m))
@@ -1173,31 +1176,31 @@ class _LinearStages:
         self.state_rows[...] = Z.transpose(1, 0, 2)
         self.U[0] = u0
 
-    def _combine(self, a, b, h):
+    def _combine(self, coefficients, b, h):
         """``sum_j a_rj h^j A^j x + sum_j A^j B (h^(j+1) sum_l b_rjl u_l)``: shape (r, N n).
 
-        ``a`` of shape (r, J), ``b`` (r, J, s).
+        ``coefficients`` (r, J + J m) holds ``a`` in its first ``J`` columns and receives the
+        rest, ``b`` of shape (r, J, s); both are scaled by the powers of ``h`` in place.
         """
-        r, J = a.shape
-        scale = h**self.exponents
-        coefficients = np.empty((r, self.basis.shape[0]))
-        np.multiply(a, scale, out=coefficients[:, :J])
-        scale *= h
-        np.multiply(b @ self.U, scale[:, None], out=coefficients[:, J:].reshape(r, J, -1))
+        r = len(coefficients)
+        np.matmul(b, self.U, out=coefficients[:, self.J :].reshape(r, self.J, -1))
+        coefficients *= h**self.exponents
         return coefficients @ self.basis
 
     def attempt(self, t, y, h):
         self.U[1:] = self.inputs(t, h)
         self.y, self.h = y, h
-        step = self._combine(_LINEAR_A[:2], _LINEAR_B[:2], h).reshape(2, *self.shape)
+        coefficients = self.step_coefficients.copy()
+        step = self._combine(coefficients, _LINEAR_B[:2], h).reshape(2, *self.shape)
         self.y_new = y + step[0]
         return self.y_new, step[1]
 
     def dense(self, theta):
         powers = theta[:, None] ** self.dense_exponents  # (m, q)
-        a = powers @ _LINEAR_A[2:]
+        coefficients = np.empty((theta.size, self.basis.shape[0]))
+        np.matmul(powers, _LINEAR_A[2:], out=coefficients[:, : self.J])
         b = (powers @ self.dense_b).reshape(theta.size, self.J, -1)
-        return self.y + self._combine(a, b, self.h).reshape(theta.size, *self.shape)
+        return self.y + self._combine(coefficients, b, self.h).reshape(theta.size, *self.shape)
 
     def accept(self):
         self.U[0] = self.U[-1]  # the input at the new time: the last stage's
