@@ -211,9 +211,14 @@ def test_road_forcing_by_angle_addition_equals_the_road():
     assert worst < 1e-14  # m, against heights of about 1e-2 m
 
 
-@pytest.mark.parametrize("count", [1, 2, 7, 2001])
-def test_road_on_the_output_grid_by_blocks_equals_the_road(count):
-    # simulate's road heights at k dt: one product of (blocks, harmonics) @ (harmonics, b)
+@pytest.mark.parametrize(
+    "count, chunk", [(1, None), (2, None), (7, None), (2001, None), (2001, 500)]
+)
+def test_road_on_the_output_grid_by_blocks_equals_the_road(count, chunk, monkeypatch):
+    # simulate's road heights at k dt: one product of (blocks, harmonics) @ (harmonics, b),
+    # over the harmonics in chunks (500 complex numbers: 5 harmonics at a time)
+    if chunk is not None:
+        monkeypatch.setattr(_RoadForcing, "GRID_CHUNK", chunk)
     road = RandomRoad(roughness="C", velocity=20.0)
     delay = (HalfCar().a + HalfCar().b) / 20.0
     forcing = _RoadForcing(road, 20.0, (0.0, delay), None, DORMAND_PRINCE.C[1:])

@@ -258,6 +258,7 @@ class _RoadForcing:
 
     RESYNC = 128
     TERMS = 24
+    GRID_CHUNK = 1 << 20  # complex numbers held at a time by on_grid
 
     def __init__(self, road, velocity, delays, heights, nodes):
         self.nodes, self.index = np.unique(np.asarray(nodes, dtype=float), return_inverse=True)
@@ -325,19 +326,24 @@ class _RoadForcing:
         With ``k = a b + r`` (``b`` about ``sqrt(count)``), ``exp(j omega k dt)`` is
         ``exp(j omega a b dt) exp(j omega r dt)``, so the heights of all tyres are the real part
         of one product ``(tyres a, harmonics) @ (harmonics, b)``: about ``count / b`` times
-        fewer cosines than summing the harmonics at every time. Equal to ``road.at_time`` to
-        about 1e-15 m.
+        fewer cosines than summing the harmonics at every time, taken over the harmonics in
+        chunks so that at most about ``GRID_CHUNK`` complex numbers are held at a time. Equal to
+        ``road.at_time`` to about 1e-15 m.
         """
         if not self.harmonic:
             return self.heights(dt * np.arange(count))
         b = max(1, math.isqrt(count - 1) + 1)
         blocks = -(-count // b)
-        alpha = (
-            np.multiply.outer(dt * b * np.arange(blocks), self.omega)[None] + self.phase[:, None]
-        )
-        starts = (self.amplitude * np.exp(1j * alpha)).reshape(-1, self.omega.size)
-        within = np.exp(1j * np.multiply.outer(self.omega, dt * np.arange(b)))
-        heights = (starts @ within).real.reshape(len(self.phase), blocks * b)
+        tyres = len(self.phase)
+        heights = np.zeros((tyres * blocks, b))
+        chunk = max(1, self.GRID_CHUNK // (tyres * blocks + b))  # harmonics at a time
+        for i in range(0, self.omega.size, chunk):
+            omega, phase = self.omega[i : i + chunk], self.phase[:, i : i + chunk]
+            alpha = np.multiply.outer(dt * b * np.arange(blocks), omega)[None] + phase[:, None]
+            starts = self.amplitude[i : i + chunk] * np.exp(1j * alpha)  # (tyres, blocks, H)
+            within = np.exp(1j * np.multiply.outer(omega, dt * np.arange(b)))  # (H, b)
+            heights += (starts.reshape(tyres * blocks, -1) @ within).real
+        heights = heights.reshape(tyres, blocks * b)
         return heights[:, :count].T
 
 
