@@ -632,9 +632,9 @@ def test_a_design_far_too_stiff_for_rk45_is_refused_at_once(command, capsys, tmp
 
 
 def test_a_too_stiff_design_for_rk45_stops_with_advice(capsys, monkeypatch):
-    from suspension.integrate import solve_rk45, solve_rk45_batch
+    from suspension.integrate import solve_rk45, solve_rk45_batch, solve_rk45_linear
 
-    for solver in (solve_rk45, solve_rk45_batch):
+    for solver in (solve_rk45, solve_rk45_batch, solve_rk45_linear):
         monkeypatch.setitem(solver.__kwdefaults__, "max_attempts", 3000)
     with pytest.raises(SystemExit) as exit_info:
         cli.main(["evaluate", "--method", "rk45", "--k3", "1e12", "--duration", "1"])

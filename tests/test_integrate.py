@@ -651,6 +651,7 @@ def test_linear_batch_against_solve_ivp():
         (dict(inputs=lambda t, h: np.zeros((6, 3))), r"inputs\(t, h\) must return shape \(6, 2\)"),
         (dict(y0=np.zeros(4)), r"y0 must be an \(N, n\) array"),
         (dict(rtol=1e-20), "rtol must be at least"),
+        (dict(A=np.full((5, 4, 4), 1e60)), r"A is too large for its powers up to A\^7"),
     ],
 )
 def test_linear_batch_rejects_bad_input(kwargs, match):

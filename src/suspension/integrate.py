@@ -1141,8 +1141,15 @@ class _LinearStages:
         J = DORMAND_PRINCE.stages + 1
         powers = np.empty((N, J, n, n))
         powers[:, 0] = np.eye(n)
-        for j in range(1, J):
-            powers[:, j] = powers[:, j - 1] @ A
+        with np.errstate(over="ignore", invalid="ignore"):
+            for j in range(1, J):
+                powers[:, j] = powers[:, j - 1] @ A
+        if not np.all(np.isfinite(powers)):
+            raise ValueError(
+                f"A is too large for its powers up to A^{J - 1} (a largest entry of "
+                f"{np.abs(A).max():.3g}): the linear batch needs them finite; integrate such a "
+                "stiff system by an exact discretization"
+            )
         # row form, x (1, n) @ (n, J n): entries (j, r) of A^j x
         self.powers_T = np.ascontiguousarray(np.transpose(powers, (0, 3, 1, 2))).reshape(
             N, n, J * n
