@@ -733,13 +733,12 @@ def _check_adaptive_tableau(tableau, dense: bool) -> None:
 # --------------------------------------------------------------------------------------------
 
 
-def _batch_norms(error: np.ndarray, y: np.ndarray, y_new: np.ndarray, rtol: float, atol):
-    """:func:`error_norm` of every system of a batch at once: shape (N,) from (N, n) arrays."""
-    return np.sqrt(_batch_squares(error, np.abs(y), y_new, rtol, atol) / y.shape[1])
-
-
 def _batch_squares(error, abs_y, y_new, rtol, atol):
-    """The sums of squares of :func:`_batch_norms` (N,), from ``|y|`` and in fewer passes."""
+    """``n * error_norm(...)**2`` of every system of a batch, shape (N,) from (N, n) arrays.
+
+    The sum of squares of :func:`error_norm`, given ``|y|`` (the same for every attempt from
+    ``y``), in place in a single temporary.
+    """
     scaled = np.abs(y_new)
     np.maximum(scaled, abs_y, out=scaled)
     scaled *= rtol
