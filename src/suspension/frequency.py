@@ -27,6 +27,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from suspension import _validation as check
+from suspension import low_rank
 from suspension.comfort import check_weighting, gain_function
 from suspension.vehicle import MATRIX_NAMES, LinearVehicle, as_vehicle
 
@@ -257,6 +258,89 @@ def _responses_chunk(model: _Arrays, omega: np.ndarray, Q: np.ndarray, rows):
     return out
 
 
+def _select(model: _Arrays, designs: np.ndarray) -> _Arrays:
+    """The solver arrays of some of the designs (shared arrays stay shared)."""
+    fields = {
+        key: getattr(model, key)[designs]
+        if getattr(model, key).shape[0] > 1
+        else getattr(model, key)
+        for key in MATRIX_NAMES
+    }
+    return _Arrays(**fields, pattern=model.pattern, size=int(designs.size))
+
+
+def _eliminated_squares(model: _Arrays, omega_all, delays, rows, columns) -> np.ndarray:
+    """``sum_h |Y_h|^2 weight_h`` per column and design by elimination, harmonics in blocks."""
+    sums = np.zeros((len(columns), model.size))
+    block = max(1, _MAX_SYSTEMS // model.size)
+    for start in range(0, omega_all.size, block):
+        chunk = slice(start, start + block)
+        omega = omega_all[chunk]
+        Y = _responses_chunk(model, omega, _input_phasors(omega, delays), rows)  # (R, N, H)
+        squared = np.abs(Y) ** 2
+        for i, (row, weight) in enumerate(columns):
+            sums[i] += squared[row] @ weight[chunk]
+    return sums
+
+
+def _eliminated_responses(model: _Arrays, omega_all, delays, rows) -> np.ndarray:
+    """Complex outputs ``rows`` of every design by elimination, shape (R, N, H)."""
+    result = np.empty((len(rows), model.size, omega_all.size), dtype=complex)
+    block = max(1, _MAX_SYSTEMS // model.size)
+    for start in range(0, omega_all.size, block):
+        omega = omega_all[start : start + block]
+        Q = _input_phasors(omega, delays)
+        result[:, :, start : start + block] = _responses_chunk(model, omega, Q, rows)
+    return result
+
+
+def _rational(vehicle: LinearVehicle, omega_all, delays, rows, kind: str, columns=None):
+    """Every design at once by the rational form of :mod:`suspension.low_rank`.
+
+    Returns ``(values, doubtful)`` as :func:`suspension.low_rank.evaluate` does (summed over
+    blocks of harmonics), or ``None`` where the designs do not have that form.
+    """
+    form = low_rank.rank_one_form(vehicle, rows)
+    if form is None:
+        return None
+    N, R = vehicle.size, len(rows)
+    values = np.zeros((R, N, omega_all.size), complex) if kind == "complex" else 0.0
+    doubtful = np.zeros(N, dtype=bool)
+    for start in range(0, omega_all.size, _MAX_SYSTEMS):
+        chunk = slice(start, start + _MAX_SYSTEMS)
+        omega = omega_all[chunk]
+        coefficients = low_rank.coefficients(form, omega, _input_phasors(omega, delays)[0], rows)
+        if coefficients is None:
+            return None
+        weights = None if columns is None else [(row, w[chunk]) for row, w in columns]
+        part, flagged = low_rank.evaluate(form, *coefficients, kind, weights)
+        if kind == "complex":
+            values[:, :, chunk] = part
+        else:
+            values = values + part
+        doubtful |= flagged
+    return values, doubtful
+
+
+def _weighted_squares(vehicle: LinearVehicle, omega_all, delays, rows, columns) -> np.ndarray:
+    """``sum_h |Y_h|^2 weight_h`` for each ``(row, weight)`` of ``columns``, shape (C, N).
+
+    By the rational form when the designs have it (designs it cannot trust are redone by
+    elimination), else by elimination.
+    """
+    model = _solver_arrays(vehicle)
+    fast = _rational(vehicle, omega_all, delays, rows, "squares", columns)
+    if fast is None:
+        return _eliminated_squares(model, omega_all, delays, rows, columns)
+    sums, doubtful = fast
+    if np.any(doubtful):
+        index = np.flatnonzero(doubtful)
+        sums[:, index] = _eliminated_squares(
+            _select(model, index), omega_all, delays[index], rows, columns
+        )
+    return sums
+
+
 def _check_velocity(velocity, road):
     return check.velocity(velocity, getattr(road, "velocity", None))
 
@@ -304,15 +388,18 @@ def batched_frequency_response(
     v = check.velocity(velocity) if delayed else None
     delays = vehicle.delays(v, delayed)
     rows = [vehicle.outputs.index(name) for name in names]
-    model = _solver_arrays(vehicle)
     omega = 2.0 * np.pi * frequencies
-    N = vehicle.size
-    result = np.empty((len(rows), N, omega.size), dtype=complex)
-    block = max(1, _MAX_SYSTEMS // N)
-    for start in range(0, omega.size, block):
-        w = omega[start : start + block]
-        Q = _input_phasors(w, delays)
-        result[:, :, start : start + block] = _responses_chunk(model, w, Q, rows)
+    model = _solver_arrays(vehicle)
+    fast = _rational(vehicle, omega, delays, rows, "complex")
+    if fast is None:
+        result = _eliminated_responses(model, omega, delays, rows)
+    else:
+        result, doubtful = fast
+        if np.any(doubtful):
+            index = np.flatnonzero(doubtful)
+            result[:, index] = _eliminated_responses(
+                _select(model, index), omega, delays[index], rows
+            )
     if not vehicle.batched:
         result = result[:, 0, :]
     return {name: result[r] for r, name in enumerate(names)}
@@ -402,29 +489,21 @@ def rms_response(
     rows = [vehicle.outputs.index(name) for name in base_names]
     wavenumbers, phasors = _harmonics_of(road)
     omega_all = 2.0 * np.pi * wavenumbers * v
+    power = np.abs(phasors) ** 2 / 2.0  # (H,) m^2
+    columns = []  # (row among base_names, weight of each harmonic's |Y|^2) per requested name
+    for name in names:
+        base, g = name, 1.0
+        if name not in vehicle.outputs:
+            base, weight = extra[name]
+            g = np.abs(np.asarray(gain_function(weight)(omega_all / (2.0 * np.pi)), dtype=complex))
+            if g.shape != omega_all.shape or not np.all(np.isfinite(g)):
+                raise ValueError(
+                    f"weighting[{name!r}] gain must return one finite value per frequency"
+                )
+            g = g**2
+        columns.append((base_names.index(base), power * g))
     delays = vehicle.delays(v, wheelbase_delay)
-    model = _solver_arrays(vehicle)
-    N = vehicle.size
-    sums = {name: np.zeros(N) for name in names}
-    block = max(1, _MAX_SYSTEMS // N)
-    for start in range(0, omega_all.size, block):
-        omega = omega_all[start : start + block]
-        power = np.abs(phasors[start : start + block]) ** 2 / 2.0  # (H,) m^2
-        Q = _input_phasors(omega, delays)
-        Y = _responses_chunk(model, omega, Q, rows)  # (len(rows), N, H)
-        squared = {base: np.abs(Y[r]) ** 2 for r, base in enumerate(base_names)}
-        for name in names:
-            if name in vehicle.outputs:
-                sums[name] += squared[name] @ power
-            else:
-                base, weight = extra[name]
-                gain = gain_function(weight)
-                g = np.abs(np.asarray(gain(omega / (2.0 * np.pi)), dtype=complex)) ** 2
-                if g.shape != omega.shape or not np.all(np.isfinite(g)):
-                    raise ValueError(
-                        f"weighting[{name!r}] gain must return one finite value per frequency"
-                    )
-                sums[name] += squared[base] @ (power * g)
+    sums = dict(zip(names, _weighted_squares(vehicle, omega_all, delays, rows, columns)))
     # A singular system (an undamped resonance hit exactly) has an unbounded steady state; its
     # infinite terms may have combined into nan.
     rms = {name: np.sqrt(np.where(np.isnan(sums[name]), np.inf, sums[name])) for name in names}
