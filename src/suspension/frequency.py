@@ -16,7 +16,11 @@ road amplitude ``a_i = A_i exp(j phi_i)`` the output is ``Re(Y_i a_i exp(j w t))
 
 This is exact -- no time step, no transient, no statistics -- and cheap: for many designs at once
 the systems for all designs and harmonics are solved together by array arithmetic
-(:func:`solve_batched`), which is what makes the optimizer fast.
+(:func:`solve_batched`), which is what makes the optimizer fast. When the designs differ in one or
+two springs or dampers (a pair of tyres ``k1, k2``, a seat), each such change is of rank one and
+the response of every design is a ratio of two polynomials in the changes whose coefficients
+are computed once per harmonic (:mod:`suspension.low_rank`): a thousand designs then cost little
+more than one.
 """
 
 from __future__ import annotations
@@ -269,8 +273,9 @@ def _select(model: _Arrays, designs: np.ndarray) -> _Arrays:
     return _Arrays(**fields, pattern=model.pattern, size=int(designs.size))
 
 
-def _eliminated_squares(model: _Arrays, omega_all, delays, rows, columns) -> np.ndarray:
-    """``sum_h |Y_h|^2 weight_h`` per column and design by elimination, harmonics in blocks."""
+def _eliminated_squares(model: _Arrays, omega_all, delays, columns) -> np.ndarray:
+    """``sum_h |Y_h|^2 weight_h`` per ``(output row, weight)`` column by elimination, (C, N)."""
+    rows = sorted({row for row, _ in columns})
     sums = np.zeros((len(columns), model.size))
     block = max(1, _MAX_SYSTEMS // model.size)
     for start in range(0, omega_all.size, block):
@@ -279,7 +284,7 @@ def _eliminated_squares(model: _Arrays, omega_all, delays, rows, columns) -> np.
         Y = _responses_chunk(model, omega, _input_phasors(omega, delays), rows)  # (R, N, H)
         squared = np.abs(Y) ** 2
         for i, (row, weight) in enumerate(columns):
-            sums[i] += squared[row] @ weight[chunk]
+            sums[i] += squared[rows.index(row)] @ weight[chunk]
     return sums
 
 
@@ -294,16 +299,15 @@ def _eliminated_responses(model: _Arrays, omega_all, delays, rows) -> np.ndarray
     return result
 
 
-def _rational(vehicle: LinearVehicle, omega_all, delays, rows, kind: str, columns=None):
+def _rational(form, omega_all, delays, rows, kind: str, columns=None):
     """Every design at once by the rational form of :mod:`suspension.low_rank`.
 
-    Returns ``(values, doubtful)`` as :func:`suspension.low_rank.evaluate` does (summed over
-    blocks of harmonics), or ``None`` where the designs do not have that form.
+    ``rows`` are output rows with a fixed map; ``columns`` (for ``"squares"``) pairs of a
+    position in ``rows`` and a weight per harmonic. Returns ``(values, doubtful)`` as
+    :func:`suspension.low_rank.evaluate` does (summed over blocks of harmonics), or ``None``
+    where the base design is singular at a harmonic.
     """
-    form = low_rank.rank_one_form(vehicle, rows)
-    if form is None:
-        return None
-    N, R = vehicle.size, len(rows)
+    N, R = form.changes.shape[0], len(rows)
     values = np.zeros((R, N, omega_all.size), complex) if kind == "complex" else 0.0
     doubtful = np.zeros(N, dtype=bool)
     for start in range(0, omega_all.size, _MAX_SYSTEMS):
@@ -322,23 +326,57 @@ def _rational(vehicle: LinearVehicle, omega_all, delays, rows, kind: str, column
     return values, doubtful
 
 
-def _weighted_squares(vehicle: LinearVehicle, omega_all, delays, rows, columns) -> np.ndarray:
-    """``sum_h |Y_h|^2 weight_h`` for each ``(row, weight)`` of ``columns``, shape (C, N).
+def _weighted_squares(vehicle: LinearVehicle, omega_all, delays, columns) -> np.ndarray:
+    """``sum_h |Y_h|^2 weight_h`` for each ``(output row, weight)`` of ``columns``, (C, N).
 
-    By the rational form when the designs have it (designs it cannot trust are redone by
-    elimination), else by elimination.
+    Outputs whose map does not depend on the design go by the rational form when the designs
+    have it (designs it cannot trust are redone by elimination); the others by elimination.
     """
     model = _solver_arrays(vehicle)
-    fast = _rational(vehicle, omega_all, delays, rows, "squares", columns)
-    if fast is None:
-        return _eliminated_squares(model, omega_all, delays, rows, columns)
-    sums, doubtful = fast
-    if np.any(doubtful):
-        index = np.flatnonzero(doubtful)
-        sums[:, index] = _eliminated_squares(
-            _select(model, index), omega_all, delays[index], rows, columns
-        )
+    form = low_rank.rank_one_form(vehicle)
+    fast = [] if form is None else [i for i, (row, _) in enumerate(columns) if form.fixed[row]]
+    sums = np.empty((len(columns), vehicle.size))
+    if fast:
+        rows = sorted({columns[i][0] for i in fast})
+        weights = [(rows.index(columns[i][0]), columns[i][1]) for i in fast]
+        result = _rational(form, omega_all, delays, rows, "squares", weights)
+        if result is None:
+            fast = []
+        else:
+            sums[fast], doubtful = result
+            if np.any(doubtful):
+                index = np.flatnonzero(doubtful)
+                sums[np.ix_(fast, index)] = _eliminated_squares(
+                    _select(model, index), omega_all, delays[index], [columns[i] for i in fast]
+                )
+    slow = [i for i in range(len(columns)) if i not in fast]
+    if slow:
+        sums[slow] = _eliminated_squares(model, omega_all, delays, [columns[i] for i in slow])
     return sums
+
+
+def _responses(vehicle: LinearVehicle, omega, delays, rows) -> np.ndarray:
+    """Complex outputs ``rows`` of every design, shape (R, N, H): the rational form where it
+    applies (see :func:`_weighted_squares`), elimination elsewhere."""
+    model = _solver_arrays(vehicle)
+    form = low_rank.rank_one_form(vehicle)
+    fast = [] if form is None else [i for i, row in enumerate(rows) if form.fixed[row]]
+    result = np.empty((len(rows), vehicle.size, omega.size), dtype=complex)
+    if fast:
+        solved = _rational(form, omega, delays, [rows[i] for i in fast], "complex")
+        if solved is None:
+            fast = []
+        else:
+            result[fast], doubtful = solved
+            if np.any(doubtful):
+                index = np.flatnonzero(doubtful)
+                result[np.ix_(fast, index)] = _eliminated_responses(
+                    _select(model, index), omega, delays[index], [rows[i] for i in fast]
+                )
+    slow = [i for i in range(len(rows)) if i not in fast]
+    if slow:
+        result[slow] = _eliminated_responses(model, omega, delays, [rows[i] for i in slow])
+    return result
 
 
 def _check_velocity(velocity, road):
@@ -389,17 +427,7 @@ def batched_frequency_response(
     delays = vehicle.delays(v, delayed)
     rows = [vehicle.outputs.index(name) for name in names]
     omega = 2.0 * np.pi * frequencies
-    model = _solver_arrays(vehicle)
-    fast = _rational(vehicle, omega, delays, rows, "complex")
-    if fast is None:
-        result = _eliminated_responses(model, omega, delays, rows)
-    else:
-        result, doubtful = fast
-        if np.any(doubtful):
-            index = np.flatnonzero(doubtful)
-            result[:, index] = _eliminated_responses(
-                _select(model, index), omega, delays[index], rows
-            )
+    result = _responses(vehicle, omega, delays, rows)
     if not vehicle.batched:
         result = result[:, 0, :]
     return {name: result[r] for r, name in enumerate(names)}
@@ -482,15 +510,10 @@ def rms_response(
     vehicle = as_vehicle(car, designs, parameters)
     extra = check_weighting(weighting, vehicle.outputs)
     names = _check_outputs(outputs, vehicle.outputs + tuple(extra))
-    base_names = sorted(
-        {name if name in vehicle.outputs else extra[name][0] for name in names},
-        key=vehicle.outputs.index,
-    )
-    rows = [vehicle.outputs.index(name) for name in base_names]
     wavenumbers, phasors = _harmonics_of(road)
     omega_all = 2.0 * np.pi * wavenumbers * v
     power = np.abs(phasors) ** 2 / 2.0  # (H,) m^2
-    columns = []  # (row among base_names, weight of each harmonic's |Y|^2) per requested name
+    columns = []  # (output row, weight of each harmonic's |Y|^2) per requested name
     for name in names:
         base, g = name, 1.0
         if name not in vehicle.outputs:
@@ -501,9 +524,9 @@ def rms_response(
                     f"weighting[{name!r}] gain must return one finite value per frequency"
                 )
             g = g**2
-        columns.append((base_names.index(base), power * g))
+        columns.append((vehicle.outputs.index(base), power * g))
     delays = vehicle.delays(v, wheelbase_delay)
-    sums = dict(zip(names, _weighted_squares(vehicle, omega_all, delays, rows, columns)))
+    sums = dict(zip(names, _weighted_squares(vehicle, omega_all, delays, columns)))
     # A singular system (an undamped resonance hit exactly) has an unbounded steady state; its
     # infinite terms may have combined into nan.
     rms = {name: np.sqrt(np.where(np.isnan(sums[name]), np.inf, sums[name])) for name in names}

@@ -38,8 +38,11 @@ import numpy as np
 
 from suspension.vehicle import MATRIX_NAMES, LinearVehicle
 
-#: At most this many parameters (``2^p`` coefficients per harmonic and output).
-MAX_PARAMETERS = 6
+#: At most this many varying parameters: each design costs ``2^p`` terms per harmonic and
+#: output, which for three or four parameters is as much as the elimination it replaces
+#: (measured with ``bench/rms_response.py`` here); one or two (a pair of tyres, a seat's spring
+#: and damper, a spring and a damper) make a batch of designs 3 to 60 times faster.
+MAX_PARAMETERS = 2
 #: With ``p`` parameters, fewer than ``2^(p + DESIGNS_PER_TERM)`` designs are solved by elimination:
 #: the coefficients (small determinants for every harmonic) cost about as much as eliminating
 #: that many designs (measured: p = 2 and 4 on the 496-harmonic road of the optimization).
@@ -61,7 +64,7 @@ class RankOneForm:
     F : ndarray, shape (n, m)
         Its road-input matrix.
     S0, S1, S2, D : ndarray
-        The output map (the same for every design, for the rows it was built for).
+        The output map of the base design (for the outputs in ``fixed``, of every design).
     u : ndarray, shape (p, n)
         Column space of each parameter's change.
     wK, wC, wM : ndarray, shape (p, n)
@@ -70,6 +73,9 @@ class RankOneForm:
         Row of each parameter's change of ``F``: ``dF_k = outer(u_k, f_k)``.
     changes : ndarray, shape (N, p)
         Each design's parameters minus the base ones (SI units).
+    fixed : ndarray of bool, shape (outputs,)
+        Outputs whose map ``S0, S1, S2, D`` is the same for every design: only those have the
+        rational form (a tyre force ``k1 (q1 - z1)`` varies with ``k1``).
     """
 
     M: np.ndarray
@@ -86,6 +92,7 @@ class RankOneForm:
     wM: np.ndarray
     f: np.ndarray
     changes: np.ndarray
+    fixed: np.ndarray
 
 
 def _affine_fit(vehicle: LinearVehicle, varying: np.ndarray):
@@ -138,28 +145,31 @@ def _rank_one(change: np.ndarray):
     return u, row
 
 
-def rank_one_form(vehicle: LinearVehicle, rows) -> RankOneForm | None:
+def rank_one_form(
+    vehicle: LinearVehicle, max_parameters: int = MAX_PARAMETERS
+) -> RankOneForm | None:
     """The designs of ``vehicle`` as rank-one changes, or ``None`` where they are not.
 
     Parameters
     ----------
     vehicle : LinearVehicle
         A batch of designs.
-    rows : sequence of int
-        The outputs that will be computed; their maps ``S0, S1, S2, D`` must not depend on the
-        design parameters.
+    max_parameters : int
+        At most this many varying parameters (the algebra holds for any number; the solvers use
+        it where it pays, ``MAX_PARAMETERS``).
 
     Returns
     -------
     RankOneForm or None
-        ``None`` for fewer than ``2^(p + DESIGNS_PER_TERM)`` designs, more than ``MAX_PARAMETERS`` varying
-        parameters, designs that vary the road-input positions, matrices not affine in the
+        ``None`` for fewer than ``2^(p + DESIGNS_PER_TERM)`` designs, more than
+        ``max_parameters`` varying parameters, designs that vary the road-input positions,
+        matrices not affine in the
         parameters (lever arms), or a parameter whose change is not of rank one.
     """
     if not np.all(vehicle.input_offsets == vehicle.input_offsets[0]):
         return None
     varying = np.flatnonzero(np.ptp(vehicle.designs, axis=0) > 0)
-    if not 0 < varying.size <= MAX_PARAMETERS or vehicle.size < 2 ** (
+    if not 0 < varying.size <= max_parameters or vehicle.size < 2 ** (
         varying.size + DESIGNS_PER_TERM
     ):
         return None
@@ -167,10 +177,9 @@ def rank_one_form(vehicle: LinearVehicle, rows) -> RankOneForm | None:
     if fit is None:
         return None
     base, derivatives, changes = fit
-    rows = list(rows)
-    for key in ("S0", "S1", "S2", "D"):
-        if np.any(derivatives[key][:, rows]):
-            return None
+    fixed = ~np.any(
+        [np.any(derivatives[key] != 0, axis=(0, 2)) for key in ("S0", "S1", "S2", "D")], axis=0
+    )
     n = base["K"].shape[0]
     parts = {key: [] for key in ("u", "wK", "wC", "wM", "f")}
     for k in range(varying.size):
@@ -191,6 +200,7 @@ def rank_one_form(vehicle: LinearVehicle, rows) -> RankOneForm | None:
         **{key: base[key] for key in MATRIX_NAMES},
         **{key: np.array(value) for key, value in parts.items()},
         changes=changes,
+        fixed=fixed,
     )
 
 
@@ -257,7 +267,7 @@ def coefficients(form: RankOneForm, omega: np.ndarray, Q: np.ndarray, rows):
     Q : ndarray, shape (m, H)
         Road-input phasors (the same for every design).
     rows : sequence of int
-        Output rows.
+        Output rows, among those ``form.fixed`` marks.
 
     Returns
     -------

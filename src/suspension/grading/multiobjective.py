@@ -345,11 +345,27 @@ def _winner(rank, crowding, i, j):
     return int(tournament(rank, crowding, np.array([[i, j]]), np.array([0.0]))[0])
 
 
+#: Each complete tie is asked this many times more: a coin passes them all with odds 2^-40.
+_TIE_REPEATS = 4
+
+
 def _tournament_cases(table=_TOURNAMENTS):
-    return [
+    cases = [
         Case((rank, crowding, i, j), _winner(rank, crowding, i, j), label)
         for rank, crowding, i, j, label in table
     ]
+    ties = [
+        case
+        for case in cases
+        if case.args[0][case.args[2]] == case.args[0][case.args[3]]
+        and case.args[1][case.args[2]] == case.args[1][case.args[3]]
+    ]
+    for repeat in range(_TIE_REPEATS):
+        cases += [
+            Case(case.args, case.expected, f"{case.label}, asked again: the same winner")
+            for case in ties
+        ]
+    return cases
 
 
 def _crowding_first(expected, rank, crowding, i, j):
