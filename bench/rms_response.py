@@ -5,8 +5,9 @@ a Python loop of single-design calls, and against the same batch solved by ``num
 (one LAPACK call per 4x4 system), side by side in one run, and prints the ratios: first for 100
 suspension designs ``(k3, k4, c1, c2)`` (batched elimination), then for 1000 tyre designs
 ``(k1, k2)`` (``parameters=("k1", "k2")``: two rank-one changes, so the rational form of
-``suspension.low_rank``), which must match the loop to 1e-12 and be at least 20 times faster. Run with ``python bench/rms_response.py`` (``--designs``, ``--tyre-designs`` and
-``--repeats`` to change the size).
+``suspension.low_rank``), which must match the loop to 1e-12 and be at least 20 times faster.
+Run with ``python bench/rms_response.py`` (``--designs``, ``--tyre-designs`` and ``--repeats`` to
+change the size).
 """
 
 from __future__ import annotations
