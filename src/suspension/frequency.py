@@ -273,42 +273,48 @@ def _select(model: _Arrays, designs: np.ndarray) -> _Arrays:
     return _Arrays(**fields, pattern=model.pattern, size=int(designs.size))
 
 
-def _eliminated_squares(model: _Arrays, omega_all, delays, columns) -> np.ndarray:
-    """``sum_h |Y_h|^2 weight_h`` per ``(output row, weight)`` column by elimination, (C, N)."""
-    rows = sorted({row for row, _ in columns})
-    sums = np.zeros((len(columns), model.size))
+def _row_of(item, kind: str) -> int:
+    """The output row of an item: a row itself (``"complex"``) or a ``(row, weight)`` pair."""
+    return item if kind == "complex" else item[0]
+
+
+def _empty(items, N: int, H: int, kind: str) -> np.ndarray:
+    """The result array: (R, N, H) complex responses, or (C, N) weighted sums of squares."""
+    return np.zeros((len(items), N, H), complex) if kind == "complex" else np.zeros((len(items), N))
+
+
+def _add_block(result, Y, items, rows, chunk, kind: str) -> None:
+    """Add one block of harmonics' responses ``Y`` (over ``rows``) to ``result``."""
+    if kind == "complex":
+        result[:, :, chunk] = Y[[rows.index(row) for row in items]]
+        return
+    squared = np.abs(Y) ** 2
+    for i, (row, weight) in enumerate(items):
+        result[i] += squared[rows.index(row)] @ weight[chunk]
+
+
+def _eliminated(model: _Arrays, omega_all, delays, items, kind: str) -> np.ndarray:
+    """The items (see :func:`_outputs`) of every design by elimination, harmonics in blocks."""
+    rows = sorted({_row_of(item, kind) for item in items})
+    result = _empty(items, model.size, omega_all.size, kind)
     block = max(1, _MAX_SYSTEMS // model.size)
     for start in range(0, omega_all.size, block):
         chunk = slice(start, start + block)
         omega = omega_all[chunk]
         Y = _responses_chunk(model, omega, _input_phasors(omega, delays), rows)  # (R, N, H)
-        squared = np.abs(Y) ** 2
-        for i, (row, weight) in enumerate(columns):
-            sums[i] += squared[rows.index(row)] @ weight[chunk]
-    return sums
-
-
-def _eliminated_responses(model: _Arrays, omega_all, delays, rows) -> np.ndarray:
-    """Complex outputs ``rows`` of every design by elimination, shape (R, N, H)."""
-    result = np.empty((len(rows), model.size, omega_all.size), dtype=complex)
-    block = max(1, _MAX_SYSTEMS // model.size)
-    for start in range(0, omega_all.size, block):
-        omega = omega_all[start : start + block]
-        Q = _input_phasors(omega, delays)
-        result[:, :, start : start + block] = _responses_chunk(model, omega, Q, rows)
+        _add_block(result, Y, items, rows, chunk, kind)
     return result
 
 
-def _rational(form, omega_all, delays, rows, kind: str, columns=None):
-    """Every design at once by the rational form of :mod:`suspension.low_rank`.
+def _rational(form, omega_all, delays, items, kind: str):
+    """The items of every design by the rational form of :mod:`suspension.low_rank`.
 
-    ``rows`` are output rows with a fixed map; ``columns`` (for ``"squares"``) pairs of a
-    position in ``rows`` and a weight per harmonic. Returns ``(values, doubtful)`` as
-    :func:`suspension.low_rank.evaluate` does (summed over blocks of harmonics), or ``None``
+    Returns ``(values, doubtful)`` (see :func:`suspension.low_rank.evaluate`), or ``None``
     where the base design is singular at a harmonic.
     """
-    N, R = form.changes.shape[0], len(rows)
-    values = np.zeros((R, N, omega_all.size), complex) if kind == "complex" else 0.0
+    rows = sorted({_row_of(item, kind) for item in items})
+    N = form.changes.shape[0]
+    result = _empty(items, N, omega_all.size, kind)
     doubtful = np.zeros(N, dtype=bool)
     for start in range(0, omega_all.size, _MAX_SYSTEMS):
         chunk = slice(start, start + _MAX_SYSTEMS)
@@ -316,66 +322,48 @@ def _rational(form, omega_all, delays, rows, kind: str, columns=None):
         coefficients = low_rank.coefficients(form, omega, _input_phasors(omega, delays)[0], rows)
         if coefficients is None:
             return None
-        weights = None if columns is None else [(row, w[chunk]) for row, w in columns]
-        part, flagged = low_rank.evaluate(form, *coefficients, kind, weights)
         if kind == "complex":
-            values[:, :, chunk] = part
+            Y, flagged = low_rank.evaluate(form, *coefficients, "complex")
+            _add_block(result, Y, items, rows, chunk, kind)
         else:
-            values = values + part
+            weights = [(rows.index(row), weight[chunk]) for row, weight in items]
+            part, flagged = low_rank.evaluate(form, *coefficients, "squares", weights)
+            result += part
         doubtful |= flagged
-    return values, doubtful
+    return result, doubtful
 
 
-def _weighted_squares(vehicle: LinearVehicle, omega_all, delays, columns) -> np.ndarray:
-    """``sum_h |Y_h|^2 weight_h`` for each ``(output row, weight)`` of ``columns``, (C, N).
+def _outputs(vehicle: LinearVehicle, omega_all, delays, items, kind: str) -> np.ndarray:
+    """Outputs of every design at every harmonic, by the fastest exact method.
 
-    Outputs whose map does not depend on the design go by the rational form when the designs
-    have it (designs it cannot trust are redone by elimination); the others by elimination.
+    Parameters
+    ----------
+    items : sequence
+        ``kind="complex"``: output rows, result (R, N, H) of complex responses.
+        ``kind="squares"``: ``(output row, weight of each harmonic)`` pairs, result (C, N) of
+        ``sum_h |Y_h|^2 weight_h``.
+
+    Outputs whose map does not depend on the design go by the rational form of
+    :mod:`suspension.low_rank` when the designs have it (designs it cannot trust are redone by
+    elimination); all others by elimination.
     """
     model = _solver_arrays(vehicle)
     form = low_rank.rank_one_form(vehicle)
-    fast = [] if form is None else [i for i, (row, _) in enumerate(columns) if form.fixed[row]]
-    sums = np.empty((len(columns), vehicle.size))
-    if fast:
-        rows = sorted({columns[i][0] for i in fast})
-        weights = [(rows.index(columns[i][0]), columns[i][1]) for i in fast]
-        result = _rational(form, omega_all, delays, rows, "squares", weights)
-        if result is None:
-            fast = []
-        else:
-            sums[fast], doubtful = result
-            if np.any(doubtful):
-                index = np.flatnonzero(doubtful)
-                sums[np.ix_(fast, index)] = _eliminated_squares(
-                    _select(model, index), omega_all, delays[index], [columns[i] for i in fast]
-                )
-    slow = [i for i in range(len(columns)) if i not in fast]
+    fast = []
+    if form is not None:
+        fast = [i for i, item in enumerate(items) if form.fixed[_row_of(item, kind)]]
+    result = _empty(items, vehicle.size, omega_all.size, kind)
+    solved = _rational(form, omega_all, delays, [items[i] for i in fast], kind) if fast else None
+    if solved is not None:
+        result[fast], doubtful = solved
+        if np.any(doubtful):
+            index = np.flatnonzero(doubtful)
+            result[np.ix_(fast, index)] = _eliminated(
+                _select(model, index), omega_all, delays[index], [items[i] for i in fast], kind
+            )
+    slow = [i for i in range(len(items)) if solved is None or i not in fast]
     if slow:
-        sums[slow] = _eliminated_squares(model, omega_all, delays, [columns[i] for i in slow])
-    return sums
-
-
-def _responses(vehicle: LinearVehicle, omega, delays, rows) -> np.ndarray:
-    """Complex outputs ``rows`` of every design, shape (R, N, H): the rational form where it
-    applies (see :func:`_weighted_squares`), elimination elsewhere."""
-    model = _solver_arrays(vehicle)
-    form = low_rank.rank_one_form(vehicle)
-    fast = [] if form is None else [i for i, row in enumerate(rows) if form.fixed[row]]
-    result = np.empty((len(rows), vehicle.size, omega.size), dtype=complex)
-    if fast:
-        solved = _rational(form, omega, delays, [rows[i] for i in fast], "complex")
-        if solved is None:
-            fast = []
-        else:
-            result[fast], doubtful = solved
-            if np.any(doubtful):
-                index = np.flatnonzero(doubtful)
-                result[np.ix_(fast, index)] = _eliminated_responses(
-                    _select(model, index), omega, delays[index], [rows[i] for i in fast]
-                )
-    slow = [i for i in range(len(rows)) if i not in fast]
-    if slow:
-        result[slow] = _eliminated_responses(model, omega, delays, [rows[i] for i in slow])
+        result[slow] = _eliminated(model, omega_all, delays, [items[i] for i in slow], kind)
     return result
 
 
@@ -427,7 +415,7 @@ def batched_frequency_response(
     delays = vehicle.delays(v, delayed)
     rows = [vehicle.outputs.index(name) for name in names]
     omega = 2.0 * np.pi * frequencies
-    result = _responses(vehicle, omega, delays, rows)
+    result = _outputs(vehicle, omega, delays, rows, "complex")
     if not vehicle.batched:
         result = result[:, 0, :]
     return {name: result[r] for r, name in enumerate(names)}
@@ -526,7 +514,7 @@ def rms_response(
             g = g**2
         columns.append((vehicle.outputs.index(base), power * g))
     delays = vehicle.delays(v, wheelbase_delay)
-    sums = dict(zip(names, _weighted_squares(vehicle, omega_all, delays, columns)))
+    sums = dict(zip(names, _outputs(vehicle, omega_all, delays, columns, "squares")))
     # A singular system (an undamped resonance hit exactly) has an unbounded steady state; its
     # infinite terms may have combined into nan.
     rms = {name: np.sqrt(np.where(np.isnan(sums[name]), np.inf, sums[name])) for name in names}
