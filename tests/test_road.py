@@ -506,3 +506,37 @@ def test_a_bump_is_refused_by_the_frequency_domain_with_what_a_road_must_provide
 
     with pytest.raises(ValueError, match=r"road must provide complex_amplitudes\(\)"):
         rms_response(QuarterCar(), BumpRoad(peak=0.05, length=1.0), 10.0)
+
+
+def test_a_new_road_is_one_class_with_height_and_slope():
+    """A maintainer's road: a ramp up to a plateau, given only along its length; the time
+    methods come from ProfileRoad, and the solvers take it as it is."""
+    from dataclasses import dataclass
+
+    from suspension import HalfCar, ProfileRoad, simulate
+
+    @dataclass(frozen=True)
+    class Ramp(ProfileRoad):
+        rise: float = 0.02  # m
+        start: float = 1.0  # m
+        length: float = 4.0  # m
+
+        def height(self, x):
+            return self.rise * np.clip((np.asarray(x) - self.start) / self.length, 0.0, 1.0)
+
+        def slope(self, x):
+            x = np.asarray(x)
+            inside = (x > self.start) & (x < self.start + self.length)
+            return np.where(inside, self.rise / self.length, 0.0)
+
+    ramp = Ramp()
+    t = np.linspace(0.0, 2.0, 9)
+    front, rear = ramp.wheel_inputs(t, 5.0, wheelbase=2.5)
+    assert np.allclose(front, ramp.height(5.0 * t)) and np.allclose(
+        rear, ramp.height(5.0 * t - 2.5)
+    )
+    assert np.allclose(ramp.rate_at_time(t, 5.0), 5.0 * ramp.slope(5.0 * t))
+    run = simulate(HalfCar(), ramp, 5.0, 4.0, 0.005, method="exact")
+    # after both tyres have climbed, the body settles at the plateau (a static offset)
+    assert run["body_displacement"][-1] == pytest.approx(0.02, rel=0.05)
+    assert abs(run["pitch"][-1]) < 1e-3

@@ -15,6 +15,7 @@ from suspension.quarter_car import QuarterCar
 from suspension.road import (
     BumpRoad,
     HarmonicRoad,
+    ProfileRoad,
     RandomRoad,
     Road,
     agostinacchio_amplitudes,
@@ -48,6 +49,7 @@ __all__ = [
     "BumpRoad",
     "HalfCar",
     "HarmonicRoad",
+    "ProfileRoad",
     "QuarterCar",
     "RandomRoad",
     "Road",

@@ -271,8 +271,61 @@ def _wheelbase(value: object) -> float:
     return check.positive("wheelbase", value, "m")
 
 
+class ProfileRoad:
+    """What a road given along its length gives in time: a base for road classes.
+
+    A subclass provides ``height(x)`` (m) and ``slope(x)`` (dh/dx) at distances ``x`` (m); the
+    heights and vertical velocities under a tyre at given times, and the pair of front and rear
+    inputs of a half-car, follow here for every road alike.
+    """
+
+    def profile(self, x) -> tuple[np.ndarray, np.ndarray]:
+        """The profile at distances ``x`` (m, any shape): the pair ``(x, h(x))``, both in m."""
+        points = np.asarray(check.finite_array("x", x))
+        return points, np.asarray(self.height(points))
+
+    def at_time(self, t, velocity: float | None = None, delay: float = 0.0):
+        """Road height (m) under a tyre at times ``t`` (s): ``h(velocity (t - delay))``.
+
+        Parameters
+        ----------
+        t : array_like
+            Times, s; any shape.
+        velocity : float
+            Forward speed, m/s (> 0); required.
+        delay : float
+            How long after the front tyre this tyre reaches a point, s (the rear tyre:
+            ``wheelbase / velocity``).
+        """
+        v = check.velocity(velocity)
+        lag = check.as_real("delay", delay)
+        return self.height(v * (check.finite_array("t", t) - lag))
+
+    def rate_at_time(self, t, velocity: float | None = None, delay: float = 0.0):
+        """Vertical road velocity under a tyre (m/s): ``velocity * h'(velocity (t - delay))``."""
+        v = check.velocity(velocity)
+        lag = check.as_real("delay", delay)
+        return v * self.slope(v * (check.finite_array("t", t) - lag))
+
+    def wheel_inputs(self, t, velocity: float | None = None, wheelbase: float | None = None):
+        """Road heights ``(q1, q2)`` (m) under the front and rear tyre at times ``t`` (s).
+
+        The rear tyre follows at ``wheelbase / velocity`` seconds (wheelbase in m, velocity in
+        m/s): ``q2(t) = q1(t - wheelbase / velocity)``.
+        """
+        v = check.velocity(velocity)
+        delay = _wheelbase(wheelbase) / v
+        return self.at_time(t, v), self.at_time(t, v, delay)
+
+    def wheel_rates(self, t, velocity: float | None = None, wheelbase: float | None = None):
+        """Vertical road velocities ``(q1', q2')`` (m/s) under the front and rear tyre."""
+        v = check.velocity(velocity)
+        delay = _wheelbase(wheelbase) / v
+        return self.rate_at_time(t, v), self.rate_at_time(t, v, delay)
+
+
 @dataclass(frozen=True, eq=False)
-class HarmonicRoad:
+class HarmonicRoad(ProfileRoad):
     """A road profile made of harmonics, ``h(x) = sum_i A_i cos(2 pi n_i x + phi_i)``.
 
     Parameters
@@ -332,49 +385,6 @@ class HarmonicRoad:
     def slope(self, x):
         """Road slope ``dh/dx`` (m/m, dimensionless) at distances ``x`` (m)."""
         return _sum_of_cosines(x, self.wavenumbers, self.amplitudes, self.phases, derivative=True)
-
-    def profile(self, x) -> tuple[np.ndarray, np.ndarray]:
-        """The profile sampled at ``x`` (m): the pair ``(x, h(x))`` of arrays, both in m."""
-        points = np.asarray(check.finite_array("x", x))
-        return points, np.asarray(self.height(points))
-
-    def at_time(self, t, velocity: float | None = None, delay: float = 0.0):
-        """Road height (m) under a tyre at times ``t`` (s): ``h(velocity (t - delay))``.
-
-        Parameters
-        ----------
-        t : array_like
-            Times, s; any shape.
-        velocity : float
-            Forward speed, m/s (> 0); required.
-        delay : float
-            How long after the front tyre this tyre reaches a point, s (the rear tyre:
-            ``wheelbase / velocity``).
-        """
-        v = check.velocity(velocity)
-        lag = check.as_real("delay", delay)
-        return self.height(v * (check.finite_array("t", t) - lag))
-
-    def rate_at_time(self, t, velocity: float | None = None, delay: float = 0.0):
-        """Vertical road velocity under a tyre (m/s): ``velocity * h'(velocity (t - delay))``."""
-        v = check.velocity(velocity)
-        lag = check.as_real("delay", delay)
-        return v * self.slope(v * (check.finite_array("t", t) - lag))
-
-    def wheel_inputs(self, t, velocity: float | None = None, wheelbase: float | None = None):
-        """Road heights ``(q1, q2)`` (m) under the front and rear tyre at times ``t`` (s).
-
-        The rear tyre follows at ``wheelbase / velocity`` seconds: ``q2(t) = q1(t - L / v)``.
-        """
-        v = check.velocity(velocity)
-        delay = _wheelbase(wheelbase) / v
-        return self.at_time(t, v), self.at_time(t, v, delay)
-
-    def wheel_rates(self, t, velocity: float | None = None, wheelbase: float | None = None):
-        """Vertical road velocities ``(q1', q2')`` (m/s) under the front and rear tyre."""
-        v = check.velocity(velocity)
-        delay = _wheelbase(wheelbase) / v
-        return self.rate_at_time(t, v), self.rate_at_time(t, v, delay)
 
     def temporal_frequencies(self, velocity: float) -> np.ndarray:
         """Frequencies ``f_i = n_i v`` (Hz) at which a car at ``velocity`` (m/s) meets them."""
@@ -690,7 +700,7 @@ class RandomRoad:
 
 
 @dataclass(frozen=True)
-class BumpRoad:
+class BumpRoad(ProfileRoad):
     """A single smooth bump on a flat road, ``h(x) = peak/2 (1 - cos(2 pi (x - start)/length))``.
 
     The profile is that raised cosine for ``start <= x <= start + length`` and zero elsewhere.
@@ -734,55 +744,11 @@ class BumpRoad:
         phase, inside = self._phase(x)
         return np.where(inside, 0.5 * self.peak * (1.0 - np.cos(phase)), 0.0)[()]
 
-    def profile(self, x) -> tuple[np.ndarray, np.ndarray]:
-        """The profile at distances ``x`` (m, any shape): the pair ``(x, h(x))``, both in m."""
-        points = np.asarray(check.finite_array("x", x))
-        return points, np.asarray(self.height(points))
-
     def slope(self, x):
         """Road slope ``dh/dx`` (dimensionless) at distances ``x`` (m); any shape, vectorized."""
         phase, inside = self._phase(x)
         gain = np.pi * self.peak / self.length
         return np.where(inside, gain * np.sin(phase), 0.0)[()]
-
-    def at_time(self, t, velocity: float | None = None, delay: float = 0.0):
-        """Road height (m) under a tyre at times ``t`` (s): ``h(velocity (t - delay))``.
-
-        Parameters
-        ----------
-        t : array_like
-            Times, s; any shape.
-        velocity : float
-            Forward speed, m/s (> 0); required.
-        delay : float
-            How long after the front tyre this tyre reaches a point, s (the rear tyre:
-            ``wheelbase / velocity``).
-        """
-        v = check.velocity(velocity)
-        lag = check.as_real("delay", delay)
-        return self.height(v * (check.finite_array("t", t) - lag))
-
-    def rate_at_time(self, t, velocity: float | None = None, delay: float = 0.0):
-        """Vertical road velocity under a tyre (m/s): ``velocity * h'(velocity (t - delay))``."""
-        v = check.velocity(velocity)
-        lag = check.as_real("delay", delay)
-        return v * self.slope(v * (check.finite_array("t", t) - lag))
-
-    def wheel_inputs(self, t, velocity: float | None = None, wheelbase: float | None = None):
-        """Road heights ``(q1, q2)`` (m) under the front and rear tyre at times ``t`` (s).
-
-        The rear tyre follows at ``wheelbase / velocity`` seconds (wheelbase in m, velocity in
-        m/s): ``q2(t) = q1(t - wheelbase / velocity)``.
-        """
-        v = check.velocity(velocity)
-        delay = _wheelbase(wheelbase) / v
-        return self.at_time(t, v), self.at_time(t, v, delay)
-
-    def wheel_rates(self, t, velocity: float | None = None, wheelbase: float | None = None):
-        """Vertical road velocities ``(q1', q2')`` (m/s) under the front and rear tyre."""
-        v = check.velocity(velocity)
-        delay = _wheelbase(wheelbase) / v
-        return self.rate_at_time(t, v), self.rate_at_time(t, v, delay)
 
     @property
     def end(self) -> float:
