@@ -162,6 +162,34 @@ PROCESS_OUTPUTS = (
 )
 
 
+def _objective_outputs():
+    """The readouts of the paper's objectives and a_w, and the same outputs for the histories.
+
+    Returns ``(outputs, weighted, history_outputs)``: the RMS table rows (J1, J2, J3), the
+    Wk-weighted body acceleration row, and the rows of the time-history plots (unit labels).
+    """
+    outputs = [
+        {
+            "name": name,
+            "label": label,
+            "scale": scale,
+            "digits": digits,
+            "title": name.replace("_", " "),
+        }
+        for name, label, scale, digits in PROCESS_OUTPUTS
+    ]
+    weighted = {
+        "name": "body_acceleration_wk",
+        "base": "body_acceleration",
+        "weighting": "wk",
+        "label": "a_w (m/s²)",
+        "scale": 1.0,
+        "digits": 3,
+    }
+    history_outputs = [dict(o, label="m/s²" if o["scale"] == 1.0 else "mm") for o in outputs]
+    return outputs, weighted, history_outputs
+
+
 def process_panel(
     car,
     controls,
@@ -190,28 +218,7 @@ def process_panel(
     names = [c["name"] for c in controls if c["name"] not in ("speed", "roughness")]
     ties = {"ms": {"Iy": radius_of_gyration**2}} if "ms" in names else {}
     speed = {"control": "speed"}
-    outputs = [
-        {
-            "name": name,
-            "label": label,
-            "scale": scale,
-            "digits": digits,
-            "title": name.replace("_", " "),
-        }
-        for name, label, scale, digits in PROCESS_OUTPUTS
-    ]
-    weighted = {
-        "name": "body_acceleration_wk",
-        "base": "body_acceleration",
-        "weighting": "wk",
-        "label": "a_w (m/s²)",
-        "scale": 1.0,
-        "digits": 3,
-    }
-    history_outputs = [
-        dict(o, label=o["label"].split(" ", 1)[1].strip("()"), title=o["title"]) for o in outputs
-    ]
-    history_outputs[0]["label"] = "m/s²"
+    outputs, weighted, history_outputs = _objective_outputs()
     spec = {
         "title": "Process this solution",
         "controls": controls,
@@ -285,25 +292,7 @@ def front_panel(car, road, X, F, default_F, duration=3.0, dt=0.0025, note=None) 
     order = np.argsort(F[:, 1], kind="stable")  # by front travel: the plot's x axis
     X, F = X[order], F[order]
     names = ("k3", "k4", "c1", "c2")
-    outputs = [
-        {
-            "name": name,
-            "label": label,
-            "scale": scale,
-            "digits": digits,
-            "title": name.replace("_", " "),
-        }
-        for name, label, scale, digits in PROCESS_OUTPUTS
-    ]
-    weighted = {
-        "name": "body_acceleration_wk",
-        "base": "body_acceleration",
-        "weighting": "wk",
-        "label": "a_w (m/s²)",
-        "scale": 1.0,
-        "digits": 3,
-    }
-    history_outputs = [dict(o, label="m/s²" if o["scale"] == 1.0 else "mm") for o in outputs]
+    outputs, weighted, history_outputs = _objective_outputs()
     velocity = float(road.velocity)
     controls = [
         control(
