@@ -102,3 +102,19 @@ def velocity(value: object, default: float | None = None, name: str = "velocity"
             f"got {number!r}"
         )
     return number
+
+
+def output_names(outputs: object, available) -> tuple[str, ...]:
+    """The outputs asked for: all of ``available`` for None, one name, or a sequence of names.
+
+    Raises a ``ValueError`` naming the available outputs for an unknown one, and for none.
+    """
+    if outputs is None:
+        return tuple(available)
+    names = (outputs,) if isinstance(outputs, str) else tuple(outputs)
+    for name in names:
+        if name not in available:
+            raise ValueError(f"outputs must be chosen from {list(available)}, got {name!r}")
+    if not names:
+        raise ValueError("outputs must name at least one output")
+    return names

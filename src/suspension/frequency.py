@@ -409,7 +409,7 @@ def batched_frequency_response(
     """
     vehicle = as_vehicle(car, designs, parameters)
     frequencies = check.finite_array("frequencies_hz", frequencies_hz).ravel()
-    names = _check_outputs(outputs, vehicle.outputs)
+    names = check.output_names(outputs, vehicle.outputs)
     delayed = wheelbase_delay and velocity is not None
     v = check.velocity(velocity) if delayed else None
     delays = vehicle.delays(v, delayed)
@@ -419,20 +419,6 @@ def batched_frequency_response(
     if not vehicle.batched:
         result = result[:, 0, :]
     return {name: result[r] for r, name in enumerate(names)}
-
-
-def _check_outputs(outputs, available) -> tuple[str, ...]:
-    if outputs is None:
-        return tuple(available)
-    if isinstance(outputs, str):
-        outputs = (outputs,)
-    names = tuple(outputs)
-    for name in names:
-        if name not in available:
-            raise ValueError(f"outputs must be chosen from {list(available)}, got {name!r}")
-    if not names:
-        raise ValueError("outputs must name at least one output")
-    return names
 
 
 def rms_response(
@@ -497,7 +483,7 @@ def rms_response(
     v = _check_velocity(velocity, road)
     vehicle = as_vehicle(car, designs, parameters)
     extra = check_weighting(weighting, vehicle.outputs)
-    names = _check_outputs(outputs, vehicle.outputs + tuple(extra))
+    names = check.output_names(outputs, vehicle.outputs + tuple(extra))
     wavenumbers, phasors = _harmonics_of(road)
     omega_all = 2.0 * np.pi * wavenumbers * v
     power = np.abs(phasors) ** 2 / 2.0  # (H,) m^2

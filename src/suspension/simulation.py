@@ -367,18 +367,6 @@ def _integrate_states(method, A, B, heights, t, rtol, atol, max_step=np.inf):
     return states, cost
 
 
-def _check_outputs(outputs, available) -> tuple[str, ...]:
-    if outputs is None:
-        return tuple(available)
-    names = (outputs,) if isinstance(outputs, str) else tuple(outputs)
-    for name in names:
-        if name not in available:
-            raise ValueError(f"outputs must be chosen from {list(available)}, got {name!r}")
-    if not names:
-        raise ValueError("outputs must name at least one output")
-    return names
-
-
 # ------------------------------------------------------------------------------ simulate
 
 
@@ -476,7 +464,7 @@ def simulate(
     if weighting is None:
         weighting = wk_outputs(vehicle.comfort_outputs) if dt < max_dt() else {}
     extra = check_weighting(weighting, vehicle.outputs, time_domain=True)
-    names = _check_outputs(outputs, vehicle.outputs + tuple(extra))
+    names = check.output_names(outputs, vehicle.outputs + tuple(extra))
     A, B, C_out, D_out = vehicle.state_space_arrays()
     delays = vehicle.delays(velocity, wheelbase_delay)
     shared = bool(np.all(delays == delays[:1]))
