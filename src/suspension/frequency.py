@@ -16,7 +16,11 @@ road amplitude ``a_i = A_i exp(j phi_i)`` the output is ``Re(Y_i a_i exp(j w t))
 
 This is exact -- no time step, no transient, no statistics -- and cheap: for many designs at once
 the systems for all designs and harmonics are solved together by array arithmetic
-(:func:`solve_batched`), which is what makes the optimizer fast.
+(:func:`solve_batched`), which is what makes the optimizer fast. When the designs differ in one or
+two springs or dampers (a pair of tyres ``k1, k2``, a seat), each such change is of rank one and
+the response of every design is a ratio of two polynomials in the changes whose coefficients
+are computed once per harmonic (:mod:`suspension.low_rank`): a thousand designs then cost little
+more than one.
 """
 
 from __future__ import annotations
@@ -27,6 +31,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from suspension import _validation as check
+from suspension import low_rank
 from suspension.comfort import check_weighting, gain_function
 from suspension.vehicle import MATRIX_NAMES, LinearVehicle, as_vehicle
 
@@ -257,6 +262,111 @@ def _responses_chunk(model: _Arrays, omega: np.ndarray, Q: np.ndarray, rows):
     return out
 
 
+def _select(model: _Arrays, designs: np.ndarray) -> _Arrays:
+    """The solver arrays of some of the designs (shared arrays stay shared)."""
+    fields = {
+        key: getattr(model, key)[designs]
+        if getattr(model, key).shape[0] > 1
+        else getattr(model, key)
+        for key in MATRIX_NAMES
+    }
+    return _Arrays(**fields, pattern=model.pattern, size=int(designs.size))
+
+
+def _row_of(item, kind: str) -> int:
+    """The output row of an item: a row itself (``"complex"``) or a ``(row, weight)`` pair."""
+    return item if kind == "complex" else item[0]
+
+
+def _empty(items, N: int, H: int, kind: str) -> np.ndarray:
+    """The result array: (R, N, H) complex responses, or (C, N) weighted sums of squares."""
+    return np.zeros((len(items), N, H), complex) if kind == "complex" else np.zeros((len(items), N))
+
+
+def _add_block(result, Y, items, rows, chunk, kind: str) -> None:
+    """Add one block of harmonics' responses ``Y`` (over ``rows``) to ``result``."""
+    if kind == "complex":
+        result[:, :, chunk] = Y[[rows.index(row) for row in items]]
+        return
+    squared = np.abs(Y) ** 2
+    for i, (row, weight) in enumerate(items):
+        result[i] += squared[rows.index(row)] @ weight[chunk]
+
+
+def _eliminated(model: _Arrays, omega_all, delays, items, kind: str) -> np.ndarray:
+    """The items (see :func:`_outputs`) of every design by elimination, harmonics in blocks."""
+    rows = sorted({_row_of(item, kind) for item in items})
+    result = _empty(items, model.size, omega_all.size, kind)
+    block = max(1, _MAX_SYSTEMS // model.size)
+    for start in range(0, omega_all.size, block):
+        chunk = slice(start, start + block)
+        omega = omega_all[chunk]
+        Y = _responses_chunk(model, omega, _input_phasors(omega, delays), rows)  # (R, N, H)
+        _add_block(result, Y, items, rows, chunk, kind)
+    return result
+
+
+def _rational(form, omega_all, delays, items, kind: str):
+    """The items of every design by the rational form of :mod:`suspension.low_rank`.
+
+    Returns ``(values, doubtful)`` (see :func:`suspension.low_rank.evaluate`), or ``None``
+    where the base design is singular at a harmonic.
+    """
+    rows = sorted({_row_of(item, kind) for item in items})
+    N = form.changes.shape[0]
+    result = _empty(items, N, omega_all.size, kind)
+    doubtful = np.zeros(N, dtype=bool)
+    for start in range(0, omega_all.size, _MAX_SYSTEMS):
+        chunk = slice(start, start + _MAX_SYSTEMS)
+        omega = omega_all[chunk]
+        coefficients = low_rank.coefficients(form, omega, _input_phasors(omega, delays)[0], rows)
+        if coefficients is None:
+            return None
+        if kind == "complex":
+            Y, flagged = low_rank.evaluate(form, *coefficients, "complex")
+            _add_block(result, Y, items, rows, chunk, kind)
+        else:
+            weights = [(rows.index(row), weight[chunk]) for row, weight in items]
+            part, flagged = low_rank.evaluate(form, *coefficients, "squares", weights)
+            result += part
+        doubtful |= flagged
+    return result, doubtful
+
+
+def _outputs(vehicle: LinearVehicle, omega_all, delays, items, kind: str) -> np.ndarray:
+    """Outputs of every design at every harmonic, by the fastest exact method.
+
+    Parameters
+    ----------
+    items : sequence
+        ``kind="complex"``: output rows, result (R, N, H) of complex responses.
+        ``kind="squares"``: ``(output row, weight of each harmonic)`` pairs, result (C, N) of
+        ``sum_h |Y_h|^2 weight_h``.
+
+    Outputs whose map does not depend on the design go by the rational form of
+    :mod:`suspension.low_rank` when the designs have it (designs it cannot trust are redone by
+    elimination); all others by elimination.
+    """
+    model = _solver_arrays(vehicle)
+    form = low_rank.rank_one_form(vehicle)
+    fast = []
+    if form is not None:
+        fast = [i for i, item in enumerate(items) if form.fixed[_row_of(item, kind)]]
+    result = _empty(items, vehicle.size, omega_all.size, kind)
+    solved = _rational(form, omega_all, delays, [items[i] for i in fast], kind) if fast else None
+    if solved is not None:
+        result[fast], doubtful = solved
+        if np.any(doubtful):
+            index = np.flatnonzero(doubtful)
+            result[np.ix_(fast, index)] = _eliminated(
+                _select(model, index), omega_all, delays[index], [items[i] for i in fast], kind
+            )
+    slow = [i for i in range(len(items)) if solved is None or i not in fast]
+    if slow:
+        result[slow] = _eliminated(model, omega_all, delays, [items[i] for i in slow], kind)
+    return result
+
+
 def _check_velocity(velocity, road):
     return check.velocity(velocity, getattr(road, "velocity", None))
 
@@ -299,37 +409,16 @@ def batched_frequency_response(
     """
     vehicle = as_vehicle(car, designs, parameters)
     frequencies = check.finite_array("frequencies_hz", frequencies_hz).ravel()
-    names = _check_outputs(outputs, vehicle.outputs)
+    names = check.output_names(outputs, vehicle.outputs)
     delayed = wheelbase_delay and velocity is not None
     v = check.velocity(velocity) if delayed else None
     delays = vehicle.delays(v, delayed)
     rows = [vehicle.outputs.index(name) for name in names]
-    model = _solver_arrays(vehicle)
     omega = 2.0 * np.pi * frequencies
-    N = vehicle.size
-    result = np.empty((len(rows), N, omega.size), dtype=complex)
-    block = max(1, _MAX_SYSTEMS // N)
-    for start in range(0, omega.size, block):
-        w = omega[start : start + block]
-        Q = _input_phasors(w, delays)
-        result[:, :, start : start + block] = _responses_chunk(model, w, Q, rows)
+    result = _outputs(vehicle, omega, delays, rows, "complex")
     if not vehicle.batched:
         result = result[:, 0, :]
     return {name: result[r] for r, name in enumerate(names)}
-
-
-def _check_outputs(outputs, available) -> tuple[str, ...]:
-    if outputs is None:
-        return tuple(available)
-    if isinstance(outputs, str):
-        outputs = (outputs,)
-    names = tuple(outputs)
-    for name in names:
-        if name not in available:
-            raise ValueError(f"outputs must be chosen from {list(available)}, got {name!r}")
-    if not names:
-        raise ValueError("outputs must name at least one output")
-    return names
 
 
 def rms_response(
@@ -394,37 +483,24 @@ def rms_response(
     v = _check_velocity(velocity, road)
     vehicle = as_vehicle(car, designs, parameters)
     extra = check_weighting(weighting, vehicle.outputs)
-    names = _check_outputs(outputs, vehicle.outputs + tuple(extra))
-    base_names = sorted(
-        {name if name in vehicle.outputs else extra[name][0] for name in names},
-        key=vehicle.outputs.index,
-    )
-    rows = [vehicle.outputs.index(name) for name in base_names]
+    names = check.output_names(outputs, vehicle.outputs + tuple(extra))
     wavenumbers, phasors = _harmonics_of(road)
     omega_all = 2.0 * np.pi * wavenumbers * v
+    power = np.abs(phasors) ** 2 / 2.0  # (H,) m^2
+    columns = []  # (output row, weight of each harmonic's |Y|^2) per requested name
+    for name in names:
+        base, g = name, 1.0
+        if name not in vehicle.outputs:
+            base, weight = extra[name]
+            g = np.abs(np.asarray(gain_function(weight)(omega_all / (2.0 * np.pi)), dtype=complex))
+            if g.shape != omega_all.shape or not np.all(np.isfinite(g)):
+                raise ValueError(
+                    f"weighting[{name!r}] gain must return one finite value per frequency"
+                )
+            g = g**2
+        columns.append((vehicle.outputs.index(base), power * g))
     delays = vehicle.delays(v, wheelbase_delay)
-    model = _solver_arrays(vehicle)
-    N = vehicle.size
-    sums = {name: np.zeros(N) for name in names}
-    block = max(1, _MAX_SYSTEMS // N)
-    for start in range(0, omega_all.size, block):
-        omega = omega_all[start : start + block]
-        power = np.abs(phasors[start : start + block]) ** 2 / 2.0  # (H,) m^2
-        Q = _input_phasors(omega, delays)
-        Y = _responses_chunk(model, omega, Q, rows)  # (len(rows), N, H)
-        squared = {base: np.abs(Y[r]) ** 2 for r, base in enumerate(base_names)}
-        for name in names:
-            if name in vehicle.outputs:
-                sums[name] += squared[name] @ power
-            else:
-                base, weight = extra[name]
-                gain = gain_function(weight)
-                g = np.abs(np.asarray(gain(omega / (2.0 * np.pi)), dtype=complex)) ** 2
-                if g.shape != omega.shape or not np.all(np.isfinite(g)):
-                    raise ValueError(
-                        f"weighting[{name!r}] gain must return one finite value per frequency"
-                    )
-                sums[name] += squared[base] @ (power * g)
+    sums = dict(zip(names, _outputs(vehicle, omega_all, delays, columns, "squares")))
     # A singular system (an undamped resonance hit exactly) has an unbounded steady state; its
     # infinite terms may have combined into nan.
     rms = {name: np.sqrt(np.where(np.isnan(sums[name]), np.inf, sums[name])) for name in names}
