@@ -10,6 +10,7 @@ import scipy.linalg
 from suspension.comfort import wk_magnitude
 from suspension.frequency import rms_response
 from suspension.half_car import HalfCar
+from suspension.integrate import DORMAND_PRINCE
 from suspension.problem import default_bounds
 from suspension.quarter_car import QuarterCar
 from suspension.road import BumpRoad, HarmonicRoad, RandomRoad
@@ -185,29 +186,47 @@ def test_batch_rk45_equals_per_design_solve_ivp_within_tolerance(road):
 
 
 def test_road_forcing_by_angle_addition_equals_the_road():
-    # The batch integrator's road term: heights at t + c h from those at t by rotations,
-    # carried over 1000 steps of varying size, against road.at_time itself.
+    # The batch integrator's road term: heights at t + c h by the road's Taylor series at t
+    # (or, for long steps, rotations), the phasors carried over 1000 steps of varying size,
+    # against road.at_time itself.
     road = RandomRoad(roughness="C", velocity=20.0)
     car = HalfCar()
     delay = (car.a + car.b) / 20.0
-    B = np.zeros((1, 1, 2))
-    B[0, 0] = [1.0, 0.0]  # picks the front height
     nodes = np.array([0.2, 0.3, 0.8, 8 / 9, 1.0, 1.0])
-    front = _RoadForcing(road, 20.0, (0.0, delay), None, B, nodes)
-    B_rear = np.zeros((1, 1, 2))
-    B_rear[0, 0] = [0.0, 1.0]
-    rear = _RoadForcing(road, 20.0, (0.0, delay), None, B_rear, nodes)
-    steps = np.random.default_rng(0).uniform(1e-4, 8e-3, 1000)
+    forcing = _RoadForcing(road, 20.0, (0.0, delay), None, nodes)
+    rng = np.random.default_rng(0)
+    steps = rng.uniform(1e-4, 8e-3, 1000)
+    steps[rng.choice(1000, 50, replace=False)] = 0.02  # longer than the series serves
+    assert 8e-3 < forcing.series_step < 0.02
     t, worst = 0.0, 0.0
     for h in steps:
         times = t + nodes * h
+        heights = forcing(t, h)  # (nodes, tyres)
         worst = max(
             worst,
-            np.abs(front(t, h)[:, 0, 0] - road.at_time(times)).max(),
-            np.abs(rear(t, h)[:, 0, 0] - road.at_time(times, delay=delay)).max(),
+            np.abs(heights[:, 0] - road.at_time(times)).max(),
+            np.abs(heights[:, 1] - road.at_time(times, delay=delay)).max(),
         )
         t = t + h
     assert worst < 1e-14  # m, against heights of about 1e-2 m
+
+
+@pytest.mark.parametrize(
+    "count, chunk", [(1, None), (2, None), (7, None), (2001, None), (2001, 500)]
+)
+def test_road_on_the_output_grid_by_blocks_equals_the_road(count, chunk, monkeypatch):
+    # simulate's road heights at k dt: one product of (blocks, harmonics) @ (harmonics, b),
+    # over the harmonics in chunks (500 complex numbers: 5 harmonics at a time)
+    if chunk is not None:
+        monkeypatch.setattr(_RoadForcing, "GRID_CHUNK", chunk)
+    road = RandomRoad(roughness="C", velocity=20.0)
+    delay = (HalfCar().a + HalfCar().b) / 20.0
+    forcing = _RoadForcing(road, 20.0, (0.0, delay), None, DORMAND_PRINCE.C[1:])
+    t = 0.005 * np.arange(count)
+    heights = forcing.on_grid(0.005, count)
+    assert heights.shape == (count, 2)
+    np.testing.assert_allclose(heights[:, 0], road.at_time(t), rtol=0, atol=1e-14)
+    np.testing.assert_allclose(heights[:, 1], road.at_time(t, delay=delay), rtol=0, atol=1e-14)
 
 
 @pytest.mark.parametrize("car", [QuarterCar(), HalfCar()], ids=["quarter", "half"])
@@ -371,3 +390,51 @@ def test_designs_of_other_wheelbases_get_their_own_road():
         np.testing.assert_allclose(
             batch["travel_rear"][i], single["travel_rear"], rtol=1e-12, atol=1e-15
         )
+
+
+# ------------------------------------------------------------------------------ max_step
+# simulate(max_step=...): the adaptive methods cannot step over an isolated bump.
+#
+# Starting from rest on a flat road, the error estimate of RK45 is zero, so the step grows tenfold
+# at every step; a short bump ahead is never seen by any stage unless the step is limited. The
+# exact method (first-order hold on the output grid) sees it and is the reference.
+
+
+def Bump():
+    """A (1 - cos) bump 5 cm high and 1 m long, 2 m ahead of the front tyre."""
+    return BumpRoad(peak=0.05, length=1.0, start=2.0)
+
+
+@pytest.fixture(scope="module")
+def exact_over_bump():
+    return simulate(HalfCar(), Bump(), 10.0, 1.5, 1e-4, method="exact")
+
+
+@pytest.mark.parametrize("method", ["rk45", "scipy"])
+def test_without_max_step_the_bump_is_missed(method, exact_over_bump):
+    blind = simulate(HalfCar(), Bump(), 10.0, 1.5, 1e-3, method=method)
+    peak = np.max(np.abs(exact_over_bump["body_displacement"]))
+    assert peak > 0.01
+    assert np.max(np.abs(blind["body_displacement"])) < 1e-6 * peak
+
+
+@pytest.mark.parametrize("method", ["rk45", "scipy"])
+def test_with_max_step_the_bump_is_resolved(method, exact_over_bump):
+    careful = simulate(HalfCar(), Bump(), 10.0, 1.5, 1e-3, method=method, max_step=0.01)
+    reference = exact_over_bump["body_displacement"][::10]
+    peak = np.max(np.abs(reference))
+    assert np.max(np.abs(careful["body_displacement"] - reference)) < 1e-3 * peak
+
+
+def test_max_step_limits_the_steps_and_is_ignored_by_exact():
+    result = simulate(HalfCar(), Bump(), 10.0, 1.0, 1e-3, method="rk45", max_step=0.01)
+    assert result.cost["n_accepted"] >= 100  # 1 s in steps of at most 10 ms
+    plain = simulate(HalfCar(), Bump(), 10.0, 1.0, 1e-3, method="exact")
+    limited = simulate(HalfCar(), Bump(), 10.0, 1.0, 1e-3, method="exact", max_step=0.01)
+    assert np.array_equal(plain.states, limited.states)
+
+
+@pytest.mark.parametrize("bad", [0.0, -0.01, float("nan"), "10 ms"])
+def test_a_bad_max_step_names_the_parameter(bad):
+    with pytest.raises(ValueError, match="max_step"):
+        simulate(HalfCar(), Bump(), 10.0, 1.0, 1e-3, method="rk45", max_step=bad)

@@ -13,7 +13,7 @@ Methods
 ``"rk45"``
     The package's own adaptive Dormand-Prince integrator (:func:`suspension.integrate.solve_rk45`)
     with ``rtol`` and ``atol``, output at the sample times by its dense output. A batch of
-    designs is integrated together, with a shared step (:func:`solve_rk45_batch`).
+    designs is integrated together, with a shared step (:func:`solve_rk45_linear`).
 ``"scipy"``
     ``scipy.integrate.solve_ivp(method="RK45")`` with the same tolerances, for comparison.
 ``"exact"``
@@ -37,6 +37,7 @@ be zero at ``t = 0``: the first second or so of any run is a transient from rest
 
 from __future__ import annotations
 
+import math
 from collections.abc import Mapping
 from dataclasses import dataclass
 from types import MappingProxyType
@@ -47,7 +48,7 @@ import scipy.linalg
 
 from suspension import _validation as check
 from suspension.comfort import check_weighting, max_dt, wk_filter, wk_outputs
-from suspension.integrate import DORMAND_PRINCE, solve_rk45, solve_rk45_batch
+from suspension.integrate import DORMAND_PRINCE, solve_rk45, solve_rk45_linear
 from suspension.vehicle import as_vehicle
 
 __all__ = ["SimulationResult", "simulate", "foh_discretization", "METHODS"]
@@ -208,63 +209,59 @@ def _exact_states(A, B, q, dt):
     return states
 
 
-def _batch_rk45_states(A, B, road_forcing, t, rtol, atol, max_step=np.inf):
+def _batch_rk45_states(A, B, road_inputs, t, rtol, atol, max_step=np.inf):
     """States of every design by the package's RK45, all designs together (shared steps).
 
-    ``x' = A x + B q(t)``: the road term ``B q`` comes from ``road_forcing`` once per step
-    attempt for all stage times and designs (:func:`suspension.integrate.solve_rk45_batch`).
+    ``x' = A x + B q(t)``: the road heights ``q`` come from ``road_inputs`` once per step
+    attempt for all stage times, shared by the designs
+    (:func:`suspension.integrate.solve_rk45_linear`).
     """
     N, n = A.shape[0], A.shape[1]
-    A_T = np.ascontiguousarray(np.swapaxes(A, 1, 2))  # row-vector form: x A^T
-
-    def state_part(time, x):
-        return np.matmul(x[:, None, :], A_T)[:, 0]
-
-    solution = solve_rk45_batch(
-        state_part,
+    solution = solve_rk45_linear(
+        A,
+        B,
+        road_inputs,
         (t[0], t[-1]),
         np.zeros((N, n)),
         t_eval=t,
         rtol=rtol,
         atol=atol,
         max_step=max_step,
-        forcing=road_forcing,
     )
     cost = {
         "nfev": solution.nfev * N,
         "n_accepted": solution.n_accepted * N,
         "n_rejected": solution.n_rejected * N,
     }
-    return np.array(solution.y), cost
+    return solution.y, cost
 
 
 class _RoadForcing:
-    """``B q`` at the stage times ``t + c h`` of a step, every design: ``forcing(t, h)``.
+    """The road heights ``q`` (m) at the stage times ``t + c h`` of a step: ``forcing(t, h)``.
 
     A road made of harmonics (``wavenumbers``, ``amplitudes``, ``phases``; a RandomRoad's
-    ``harmonics``) is summed by angle addition: with ``alpha_i = omega_i t + phi_i`` (per tyre,
-    ``omega_i = 2 pi n_i v``, the rear phase shifted by ``omega_i`` times its delay) and the
-    phasors ``z_i = A_i exp(j alpha_i)``,
+    ``harmonics``) is ``q(t) = Re(sum_i z_i)`` with the phasors ``z_i = A_i exp(j alpha_i)``,
+    ``alpha_i = omega_i t + phi_i`` (per tyre, ``omega_i = 2 pi n_i v``, the rear phase shifted
+    by ``omega_i`` times its delay). Inside a step from ``t`` it is the Taylor series
 
-        sum_i A_i cos(alpha_i + omega_i c h) = Re(exp(j omega c h) @ z),
+        q(t + tau) = sum_k tau^k Re(sum_i (j omega_i)^k / k! z_i),    k < TERMS,
 
-    so only the small angles ``omega c h`` are evaluated each step (a sine or cosine of a small
-    angle is several times cheaper than of ``alpha``, which reaches thousands of radians), and
-    ``z`` moves on to the next step by the same rotation, recomputed directly every ``RESYNC``
-    steps so that rounding cannot accumulate. It agrees with ``road.at_time`` to about 1e-15 m.
-    Any other road is evaluated by ``heights(times)``.
+    whose coefficients (the road's derivatives at ``t`` over ``k!``) are one product per step;
+    every attempt then evaluates a polynomial at its stage times, with no cosine at all. The
+    series serves steps short enough for its remainder, ``(omega_max h)^TERMS / TERMS!`` of the
+    amplitudes, to be below round-off (about 8 ms for the paper's road at 20 m/s); a longer
+    step sums ``exp(j omega c h)`` directly. The phasors move on to the next step by the
+    rotation ``exp(j omega h)``, recomputed directly every ``RESYNC`` steps so that rounding
+    cannot accumulate. It agrees with ``road.at_time`` to about 1e-15 m. Any other road is
+    evaluated by ``heights(times)``.
     """
 
     RESYNC = 128
+    TERMS = 24
+    GRID_CHUNK = 1 << 20  # complex numbers held at a time by on_grid
 
-    def __init__(self, road, velocity, delays, heights, B, nodes):
-        self.shape = (len(nodes),) + B.shape[:2]
-        self.B_rows = np.ascontiguousarray(np.transpose(B, (2, 0, 1))).reshape(B.shape[2], -1)
+    def __init__(self, road, velocity, delays, heights, nodes):
         self.nodes, self.index = np.unique(np.asarray(nodes, dtype=float), return_inverse=True)
-        dopri = np.array([0.2, 0.3, 0.8, 8.0 / 9.0, 1.0])
-        self.dopri_nodes = self.nodes.shape == dopri.shape and bool(
-            np.all(np.abs(self.nodes - dopri) <= 1e-15)
-        )
         self.heights = heights
         harmonics = getattr(road, "harmonics", road)
         self.harmonic = all(
@@ -276,55 +273,78 @@ class _RoadForcing:
                 np.asarray(delays, dtype=float), self.omega
             )
             self.amplitude = np.asarray(harmonics.amplitudes, dtype=float)
-            self.j_omega = 1j * self.omega
+            terms = np.arange(self.TERMS)
+            factorials = np.array([float(math.factorial(k)) for k in terms])
+            series = (1j * self.omega) ** terms[:, None] / factorials[:, None]
+            # Re(a z) = [a.real, -a.imag] . [z.real, z.imag]: real products of interleaved views
+            self.series = np.ascontiguousarray(np.conj(series)).view(float)  # (terms, 2 H)
+            self.exponents = terms.astype(float)
+            self.node_powers = self.nodes[:, None] ** self.exponents  # (nodes, terms)
+            fastest = float(np.max(np.abs(self.omega), initial=0.0))
+            reach = (1e-16 * math.factorial(self.TERMS)) ** (1.0 / self.TERMS)
+            self.series_step = reach / fastest if fastest > 0.0 else np.inf
         self.t = None
         self.last_h = None
 
     def _anchor(self, t):
         alpha = self.omega * t + self.phase  # (tyres, harmonics)
-        self.phasors = (self.amplitude * np.cos(alpha) + 1j * (self.amplitude * np.sin(alpha))).T
-        self.t, self.advances = t, 0
+        self.phasors = self.amplitude * np.cos(alpha) + 1j * (self.amplitude * np.sin(alpha))
+        self.t, self.advances, self.coefficients = t, 0, None
 
     def __call__(self, t, h):
         if not self.harmonic:
-            return self._times_B(self.heights(t + self.nodes * h))
+            return self.heights(t + self.nodes * h)[self.index]
         if t != self.t:
             advanced = (
                 self.last_h is not None
                 and self.advances < self.RESYNC
                 and abs(t - self.t - self.last_h) <= 1e-12 * max(1.0, abs(t))
             )
-            if advanced:  # rotate by omega * (the step just taken): the node c = 1
-                self.phasors = self.phasors * self.last_rotations[-1][:, None]
-                self.t, self.advances = t, self.advances + 1
+            if advanced:  # rotate by omega * (the step just taken)
+                rotation = np.empty(self.omega.size, dtype=complex)
+                np.multiply(self.omega, self.last_h, out=rotation.real)
+                np.sin(rotation.real, out=rotation.imag)
+                np.cos(rotation.real, out=rotation.real)
+                self.phasors *= rotation
+                self.t, self.advances, self.coefficients = t, self.advances + 1, None
             else:
                 self._anchor(t)
         self.last_h = h
-        self.last_rotations = self._rotations(h)
-        return self._times_B((self.last_rotations @ self.phasors).real)  # heights (times, tyres)
+        phasors = self.phasors.view(float).T  # (2 harmonics, tyres), interleaved
+        if h <= self.series_step:
+            if self.coefficients is None:
+                self.coefficients = self.series @ phasors  # (terms, tyres)
+            heights = self.node_powers @ (self.coefficients * (h**self.exponents)[:, None])
+        else:  # Re(exp(j omega c h) z) = Re(conj(r) z) with r = exp(-j omega c h)
+            rotations = np.exp(np.multiply.outer(self.nodes * -h, 1j * self.omega))
+            heights = rotations.view(float) @ phasors
+        return heights[self.index]  # (times, tyres)
 
-    def _rotations(self, h):
-        """``exp(j omega c h)`` for the distinct nodes ``c``, shape (nodes, harmonics).
+    def on_grid(self, dt, count):
+        """Heights at the times ``k dt`` (s), ``k = 0 ... count - 1``: shape (count, tyres), m.
 
-        For Dormand-Prince's nodes 1/5, 3/10, 4/5, 8/9, 1 from two exponentials only,
-        ``exp(j omega h / 10)`` and ``exp(-j omega h / 9)``, by products (three times faster,
-        equal to about 1e-15).
+        With ``k = a b + r`` (``b`` about ``sqrt(count)``), ``exp(j omega k dt)`` is
+        ``exp(j omega a b dt) exp(j omega r dt)``, so the heights of all tyres are the real part
+        of one product ``(tyres a, harmonics) @ (harmonics, b)``: about ``count / b`` times
+        fewer cosines than summing the harmonics at every time, taken over the harmonics in
+        chunks so that at most about ``GRID_CHUNK`` complex numbers are held at a time. Equal to
+        ``road.at_time`` to about 1e-15 m.
         """
-        if not self.dopri_nodes:
-            return np.exp(np.multiply.outer(self.nodes * h, self.j_omega))
-        tenth = np.exp((0.1 * h) * self.j_omega)
-        out = np.empty((5, tenth.size), dtype=complex)
-        np.multiply(tenth, tenth, out=out[0])  # c = 2/10
-        np.multiply(out[0], tenth, out=out[1])  # 3/10
-        np.multiply(out[0], out[0], out=out[2])
-        out[2] *= out[2]  # 8/10
-        np.multiply(out[2], out[0], out=out[4])  # 10/10
-        np.multiply(out[4], np.exp((-h / 9.0) * self.j_omega), out=out[3])  # 1 - 1/9
-        return out
-
-    def _times_B(self, q):
-        """``B q`` for every design at every stage: (stages, N, n) from heights (times, m)."""
-        return (q[self.index] @ self.B_rows).reshape(self.shape)
+        if not self.harmonic:
+            return self.heights(dt * np.arange(count))
+        b = max(1, math.isqrt(count - 1) + 1)
+        blocks = -(-count // b)
+        tyres = len(self.phase)
+        heights = np.zeros((tyres * blocks, b))
+        chunk = max(1, self.GRID_CHUNK // (tyres * blocks + b))  # harmonics at a time
+        for i in range(0, self.omega.size, chunk):
+            omega, phase = self.omega[i : i + chunk], self.phase[:, i : i + chunk]
+            alpha = np.multiply.outer(dt * b * np.arange(blocks), omega)[None] + phase[:, None]
+            starts = self.amplitude[i : i + chunk] * np.exp(1j * alpha)  # (tyres, blocks, H)
+            within = np.exp(1j * np.multiply.outer(omega, dt * np.arange(b)))  # (H, b)
+            heights += (starts.reshape(tyres * blocks, -1) @ within).real
+        heights = heights.reshape(tyres, blocks * b)
+        return heights[:, :count].T
 
 
 def _integrate_states(method, A, B, heights, t, rtol, atol, max_step=np.inf):
@@ -365,18 +385,6 @@ def _integrate_states(method, A, B, heights, t, rtol, atol, max_step=np.inf):
             states[i] = solution.y.T
             cost["nfev"] += solution.nfev
     return states, cost
-
-
-def _check_outputs(outputs, available) -> tuple[str, ...]:
-    if outputs is None:
-        return tuple(available)
-    names = (outputs,) if isinstance(outputs, str) else tuple(outputs)
-    for name in names:
-        if name not in available:
-            raise ValueError(f"outputs must be chosen from {list(available)}, got {name!r}")
-    if not names:
-        raise ValueError("outputs must name at least one output")
-    return names
 
 
 # ------------------------------------------------------------------------------ simulate
@@ -427,7 +435,7 @@ def simulate(
         Rows of ``parameters`` values replacing those of the car (by default ``(k3, k4, c1,
         c2)`` in N/m, N/m, N s/m, N s/m for a half-car). ``"exact"`` runs them all together
         (vectorized recursion); ``"rk45"`` too, with one step size shared by all designs and
-        controlled by the worst of them (:func:`suspension.integrate.solve_rk45_batch`): every
+        controlled by the worst of them (:func:`suspension.integrate.solve_rk45_linear`): every
         output then lies within ``1e-4`` of its peak, and every RMS within ``1e-5``
         (relative), of the design's own integration at the default tolerances (tested against
         ``"scipy"``). ``"scipy"`` runs the designs one after another, as does ``"rk45"`` for
@@ -476,20 +484,23 @@ def simulate(
     if weighting is None:
         weighting = wk_outputs(vehicle.comfort_outputs) if dt < max_dt() else {}
     extra = check_weighting(weighting, vehicle.outputs, time_domain=True)
-    names = _check_outputs(outputs, vehicle.outputs + tuple(extra))
+    names = check.output_names(outputs, vehicle.outputs + tuple(extra))
     A, B, C_out, D_out = vehicle.state_space_arrays()
     delays = vehicle.delays(velocity, wheelbase_delay)
     shared = bool(np.all(delays == delays[:1]))
     heights = [_road_function(road, velocity, row) for row in (delays[:1] if shared else delays)]
     t = dt * np.arange(int(np.floor(duration / dt + 1e-9)) + 1)
-    q = np.stack([road_of(t) for road_of in heights])  # (N or 1, T, m)
+    roads = [
+        _RoadForcing(road, velocity, row, road_of, DORMAND_PRINCE.C[1:])
+        for row, road_of in zip(delays[:1] if shared else delays, heights)
+    ]
+    q = np.stack([road_of.on_grid(dt, t.size) for road_of in roads])  # (N or 1, T, m)
 
     if method == "exact":
         states = _exact_states(A, B, q, dt)
         cost = {"steps": (t.size - 1) * A.shape[0]}
     elif method == "rk45" and vehicle.batched and shared:
-        forcing = _RoadForcing(road, velocity, delays[0], heights[0], B, DORMAND_PRINCE.C[1:])
-        states, cost = _batch_rk45_states(A, B, forcing, t, rtol, atol, max_step)
+        states, cost = _batch_rk45_states(A, B, roads[0], t, rtol, atol, max_step)
     else:
         states, cost = _integrate_states(method, A, B, heights, t, rtol, atol, max_step)
 
