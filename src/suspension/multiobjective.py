@@ -377,7 +377,8 @@ RANK_BLOCK = 256
 
 #: Up to this many distinct points, 3 or more objectives are ranked on one dominance matrix
 #: (:func:`_rank_sorted_small`, numpy only): below it that beats a Python loop over the points.
-#: The matrix takes ``4 * RANK_MATRIX_MAX**2`` bytes (1 MB).
+#: The matrix takes ``4 * RANK_MATRIX_MAX**2`` bytes (1 MB); its keys are int16, so the limit
+#: must stay below 2**15. Measured: 0.4 ms against 0.43 ms for 500 random 3-objective points.
 RANK_MATRIX_MAX = 500
 
 
