@@ -377,8 +377,9 @@ RANK_BLOCK = 256
 
 #: Up to this many distinct points, 3 or more objectives are ranked on one dominance matrix
 #: (:func:`_rank_sorted_small`, numpy only): below it that beats a Python loop over the points.
-#: The matrix takes ``4 * RANK_MATRIX_MAX**2`` bytes (1 MB); its keys are int16, so the limit
-#: must stay below 2**15. Measured: 0.4 ms against 0.43 ms for 500 random 3-objective points.
+#: The boolean matrix takes ``RANK_MATRIX_MAX**2`` bytes; its keys are int16, so the limit must
+#: stay below 2**15. Measured: a little faster than the sweep for 500 random 3-objective points,
+#: slower for 700.
 RANK_MATRIX_MAX = 500
 
 
@@ -401,7 +402,7 @@ def non_dominated_rank(F: object, violation: object = None) -> np.ndarray:
       (numpy), and a point's front is one more than the largest front of its dominators.
       O(M N^2) comparisons, O(RANK_BLOCK N) memory.
     * 3 or more objectives and at most ``RANK_MATRIX_MAX`` distinct points (the population of
-      a small run): Deb's counting sort on one dominance matrix, all in numpy, which at this
+      a small run): one dominance matrix, and the fronts peeled off it in numpy, which at this
       size costs less than the Python loop of the sweep.
 
     Identical objective vectors share their front (they do not dominate each other).
@@ -534,15 +535,23 @@ def _rank_sorted_small(points: np.ndarray) -> np.ndarray:
     In lexicographic order only an earlier point can dominate a later one, and for distinct
     points "earlier, and no worse in f2, f3, ..." is domination. Each objective is replaced by
     an integer key with the same order and ties (how many values are <= it), so that the N x N
-    comparisons run on small integers; then the fronts are peeled by Deb's counting
-    (:func:`_sort_fronts`, on a float matrix, whose sums are exact counts).
+    comparisons run on small integers. Then the fronts are peeled off one after another: the
+    next front is the remaining points that no remaining point dominates.
     """
     position = np.arange(points.shape[0], dtype=np.int16)
     dominates = position[:, None] < position[None, :]  # dominates[j, i]: j is before i
     for column in points.T[1:]:
         key = np.searchsorted(np.sort(column), column, side="right").astype(np.int16)
         dominates &= key[:, None] <= key[None, :]
-    return _sort_fronts(dominates.astype(np.float32))[1]
+    rank = np.empty(points.shape[0], dtype=int)
+    remaining = np.arange(points.shape[0])
+    front = 0
+    while remaining.size:
+        dominated = dominates[remaining].any(axis=0)[remaining]
+        rank[remaining[~dominated]] = front
+        remaining = remaining[dominated]
+        front += 1
+    return rank
 
 
 def _rank_sorted_blocked(points: np.ndarray, block: int = RANK_BLOCK) -> np.ndarray:
