@@ -514,6 +514,26 @@ def _frozen_solution(t, y, nfev, n_accepted, n_rejected, steps, method) -> Solut
     )
 
 
+def _check_controls(rtol, atol, state_shape, max_step, t_eval, span, max_attempts):
+    """The step-control options of the adaptive solvers, checked: ``(rtol, atol, max_step,
+    t_eval, max_attempts)``; ``atol`` a number or one per state of shape ``state_shape``."""
+    max_attempts = check.positive_int("max_attempts", max_attempts, minimum=1)
+    rtol = check.as_real("rtol", rtol)
+    if rtol < 100.0 * np.finfo(float).eps:
+        raise ValueError(f"rtol must be at least 100 * machine epsilon (2.2e-14), got {rtol!r}")
+    atol = check.finite_array("atol", atol)
+    if atol.shape not in ((), tuple(state_shape)) or np.any(atol < 0.0):
+        raise ValueError(
+            f"atol must be a non-negative number or an array of shape {tuple(state_shape)}, "
+            f"got {atol!r}"
+        )
+    if max_step != np.inf:
+        max_step = check.positive("max_step", max_step, "s")
+    if t_eval is not None:
+        t_eval = _check_t_eval(t_eval, *span)
+    return rtol, atol, max_step, t_eval, max_attempts
+
+
 def solve_fixed(fun: Callable, t_span, y0, dt: float, method="rk4") -> Solution:
     """Integrate ``dy/dt = fun(t, y)`` with a fixed step size.
 
@@ -631,19 +651,9 @@ def solve_rk45(
         or the run needs more than ``max_attempts`` steps.
     """
     t0, t1, y = _check_problem(fun, t_span, y0)
-    max_attempts = check.positive_int("max_attempts", max_attempts, minimum=1)
-    rtol = check.as_real("rtol", rtol)
-    if rtol < 100.0 * np.finfo(float).eps:
-        raise ValueError(f"rtol must be at least 100 * machine epsilon (2.2e-14), got {rtol!r}")
-    atol = check.finite_array("atol", atol)
-    if atol.shape not in ((), y.shape) or np.any(atol < 0.0):
-        raise ValueError(
-            f"atol must be a non-negative number or an array of shape {y.shape}, got {atol!r}"
-        )
-    if max_step != np.inf:
-        max_step = check.positive("max_step", max_step, "s")
-    if t_eval is not None:
-        t_eval = _check_t_eval(t_eval, t0, t1)
+    rtol, atol, max_step, t_eval, max_attempts = _check_controls(
+        rtol, atol, y.shape, max_step, t_eval, (t0, t1), max_attempts
+    )
     _check_adaptive_tableau(tableau, dense=t_eval is not None)
     if callback is not None and not callable(callback):
         raise ValueError(f"callback must be a callable callback(attempt) or None, got {callback!r}")
@@ -780,19 +790,9 @@ def _check_batch(fun, t_span, y0, t_eval, rtol, atol, max_step, max_attempts):
     y = check.finite_array("y0", y0)
     if y.ndim != 2 or y.size == 0:
         raise ValueError(f"y0 must be an (N, n) array, one row per system, got shape {y.shape}")
-    max_attempts = check.positive_int("max_attempts", max_attempts, minimum=1)
-    rtol = check.as_real("rtol", rtol)
-    if rtol < 100.0 * np.finfo(float).eps:
-        raise ValueError(f"rtol must be at least 100 * machine epsilon (2.2e-14), got {rtol!r}")
-    atol = check.finite_array("atol", atol)
-    if atol.shape not in ((), y.shape[1:]) or np.any(atol < 0.0):
-        raise ValueError(
-            f"atol must be a non-negative number or an array of shape {y.shape[1:]}, got {atol!r}"
-        )
-    if max_step != np.inf:
-        max_step = check.positive("max_step", max_step, "s")
-    if t_eval is not None:
-        t_eval = _check_t_eval(t_eval, t0, t1)
+    rtol, atol, max_step, t_eval, max_attempts = _check_controls(
+        rtol, atol, y.shape[1:], max_step, t_eval, (t0, t1), max_attempts
+    )
     return t0, t1, y.copy(), t_eval, rtol, atol, max_step, max_attempts
 
 
@@ -846,6 +846,20 @@ def _shared_step_loop(stages, t0, t1, y, h_abs, t_eval, rtol, atol, max_step, ma
     if t_eval is not None:
         return t_eval, states, steps, n_rejected
     return np.concatenate(out_t), np.swapaxes(np.concatenate(out_y), 0, 1), steps, n_rejected
+
+
+def _shared_run(stages, rhs, problem, controls):
+    """The first step size (from ``rhs(t, Y)``, the derivative without the stages' state), then
+    the shared-step loop over ``stages``: ``(times, states, steps, n_rejected)``.
+
+    ``problem`` is ``(t0, t1, y, f, t_eval)`` and ``controls`` ``(rtol, atol, max_step,
+    max_attempts)``, as checked by :func:`_check_batch`.
+    """
+    t0, t1, y, f, t_eval = problem
+    rtol, atol, max_step, max_attempts = controls
+    order = DORMAND_PRINCE.error_order
+    h_abs = _batch_initial_step(rhs, t0, y, f, t1, order, rtol, atol, max_step)
+    return _shared_step_loop(stages, t0, t1, y, h_abs, t_eval, rtol, atol, max_step, max_attempts)
 
 
 def solve_rk45_batch(
@@ -907,20 +921,12 @@ def solve_rk45_batch(
     stages = _FunctionStages(fun, forcing, y.shape)
     first = stages.first_inputs(t0)
     f = stages.rhs(t0, y, first[0])
-    h_abs = _batch_initial_step(
-        lambda t, Y: stages.rhs(t, Y, stages.inputs(t, 0.0)[0]),
-        t0,
-        y,
-        f,
-        t1,
-        DORMAND_PRINCE.error_order,
-        rtol,
-        atol,
-        max_step,
-    )
     stages.f = f
-    times, states, steps, n_rejected = _shared_step_loop(
-        stages, t0, t1, y, h_abs, t_eval, rtol, atol, max_step, max_attempts
+    times, states, steps, n_rejected = _shared_run(
+        stages,
+        lambda t, Y: stages.rhs(t, Y, stages.inputs(t, 0.0)[0]),
+        (t0, t1, y, f, t_eval),
+        (rtol, atol, max_step, max_attempts),
     )
     return _frozen_solution(times, states, stages.calls, len(steps), n_rejected, steps, "rk45")
 
@@ -1107,20 +1113,12 @@ def solve_rk45_linear(
         return np.matmul(A, Y[:, :, None])[:, :, 0] + B @ u
 
     f = rhs(t0, y, u0)
-    h_abs = _batch_initial_step(
-        lambda t, Y: rhs(t, Y, np.asarray(inputs(t, 0.0), dtype=float)[0]),
-        t0,
-        y,
-        f,
-        t1,
-        DORMAND_PRINCE.error_order,
-        rtol,
-        atol,
-        max_step,
-    )
     stages.start(y, u0)
-    times, states, steps, n_rejected = _shared_step_loop(
-        stages, t0, t1, y, h_abs, t_eval, rtol, atol, max_step, max_attempts
+    times, states, steps, n_rejected = _shared_run(
+        stages,
+        lambda t, Y: rhs(t, Y, np.asarray(inputs(t, 0.0), dtype=float)[0]),
+        (t0, t1, y, f, t_eval),
+        (rtol, atol, max_step, max_attempts),
     )
     nfev = 2 + (DORMAND_PRINCE.stages - 1) * (len(steps) + n_rejected)  # as solve_rk45_batch
     return _frozen_solution(times, states, nfev, len(steps), n_rejected, steps, "rk45")
