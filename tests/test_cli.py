@@ -64,22 +64,28 @@ def test_same_seed_same_fronts_and_another_seed_differs(tmp_path):
     assert a.read_text() != c.read_text()
 
 
+def interrupted_run(monkeypatch, arguments, after: int) -> int:
+    """Run ``suspension optimize`` in-process, stopped by Ctrl-C right after generation ``after``
+    is written; returns the exit status (the interruption is undone afterwards)."""
+    real_add = results.RunFiles.add
+
+    def interrupt(self, generation):
+        real_add(self, generation)
+        if generation.number == after:
+            raise KeyboardInterrupt
+
+    with monkeypatch.context() as patch:
+        patch.setattr(results.RunFiles, "add", interrupt)
+        with pytest.raises(SystemExit) as exit_info:
+            cli.main(["optimize", *arguments])
+    return exit_info.value.code
+
+
 def test_interrupted_then_resumed_equals_uninterrupted(tmp_path, monkeypatch):
     whole, part = tmp_path / "whole.txt", tmp_path / "part.txt"
     assert cli.main(["optimize", *SMALL, "--output", str(whole)]) == 0
 
-    real_add = results.RunFiles.add
-
-    def interrupt_after_three_generations(self, generation):
-        real_add(self, generation)
-        if generation.number == 3:
-            raise KeyboardInterrupt
-
-    monkeypatch.setattr(results.RunFiles, "add", interrupt_after_three_generations)
-    with pytest.raises(SystemExit) as exit_info:
-        cli.main(["optimize", *SMALL, "--output", str(part)])
-    assert exit_info.value.code == 130
-    monkeypatch.setattr(results.RunFiles, "add", real_add)
+    assert interrupted_run(monkeypatch, [*SMALL, "--output", str(part)], after=3) == 130
     assert len(results.read_text(part)[0]) == 3
 
     assert cli.main(["optimize", *SMALL, "--output", str(part), "--resume"]) == 0
@@ -356,17 +362,7 @@ def test_a_second_run_does_not_overwrite_the_first(tmp_path, capsys):
 
 def test_an_interrupted_run_is_not_restarted_without_resume(tmp_path, monkeypatch, capsys):
     output = tmp_path / "r.txt"
-    real_add = results.RunFiles.add
-
-    def interrupt(self, generation):
-        real_add(self, generation)
-        if generation.number == 2:
-            raise KeyboardInterrupt
-
-    monkeypatch.setattr(results.RunFiles, "add", interrupt)
-    with pytest.raises(SystemExit):
-        cli.main(["optimize", *SMALL, "--output", str(output)])
-    monkeypatch.undo()
+    assert interrupted_run(monkeypatch, [*SMALL, "--output", str(output)], after=2) == 130
     capsys.readouterr()
     with pytest.raises(SystemExit) as exit_info:
         cli.main(["optimize", *SMALL, "--output", str(output)])
@@ -501,17 +497,8 @@ def test_output_paths_are_checked_before_any_work(
 )
 def test_resume_from_damaged_files_gives_one_line_and_status_2(tmp_path, damage, monkeypatch):
     output = tmp_path / "r.txt"
-    real_add = results.RunFiles.add
-
-    def interrupt(self, generation):
-        real_add(self, generation)
-        if generation.number == 2:
-            raise KeyboardInterrupt
-
-    monkeypatch.setattr(results.RunFiles, "add", interrupt)
-    with pytest.raises(SystemExit):  # an interrupted run, which --resume could continue
-        cli.main(["optimize", *TINY, "--output", str(output)])
-    monkeypatch.undo()
+    # an interrupted run, which --resume could continue
+    assert interrupted_run(monkeypatch, [*TINY, "--output", str(output)], after=2) == 130
     record, checkpoint = tmp_path / "r.json", tmp_path / "r.checkpoint.json"
     if damage == "rng_state":
         stored = json.loads(checkpoint.read_text())
