@@ -18,9 +18,9 @@ from suspension.simulation import step_hint
 
 POTHOLE = PotholeRoad(depth=0.1, length=0.5, start=10.0)
 CARS = [
-    (QuarterCar(), "tire_force"),
-    (HalfCar(), "tire_force_rear"),
-    (FullCar(), "tire_force_front_left"),
+    (QuarterCar(), "tyre_force"),
+    (HalfCar(), "tyre_force_rear"),
+    (FullCar(), "tyre_force_front_left"),
 ]
 
 
@@ -41,15 +41,15 @@ def test_the_batch_of_designs_resolves_it_too():
     designs = np.array([[18000.0, 22000.0, 1600.0, 1500.0], [30000.0, 15000.0, 900.0, 2500.0]])
     batch = simulate(HalfCar(), POTHOLE, 20.0, 1.5, 5e-4, method="rk45", designs=designs)
     exact = simulate(HalfCar(), POTHOLE, 20.0, 1.5, 5e-4, method="exact", designs=designs)
-    peak = np.abs(exact["tire_force_front"]).max(axis=1)
-    error = np.abs(batch["tire_force_front"] - exact["tire_force_front"]).max(axis=1)
+    peak = np.abs(exact["tyre_force_front"]).max(axis=1)
+    error = np.abs(batch["tyre_force_front"] - exact["tyre_force_front"]).max(axis=1)
     assert np.all(error < 0.01 * peak)
 
 
 def test_a_longer_max_step_is_shortened_to_the_hint_and_a_shorter_one_kept():
     free = simulate(QuarterCar(), POTHOLE, 20.0, 1.0, 1e-3, method="rk45")
     told = simulate(QuarterCar(), POTHOLE, 20.0, 1.0, 1e-3, method="rk45", max_step=1.0)
-    np.testing.assert_array_equal(free["tire_force"], told["tire_force"])
+    np.testing.assert_array_equal(free["tyre_force"], told["tyre_force"])
     finer = simulate(QuarterCar(), POTHOLE, 20.0, 1.0, 1e-3, method="rk45", max_step=1e-3)
     assert finer.cost["n_accepted"] > free.cost["n_accepted"]
 

@@ -157,7 +157,7 @@ def white_noise_variances(car: QuarterCar, intensity: float) -> dict[str, float]
     return {
         "travel": W * (ms + mu) / (2 * cs),
         "body_acceleration": W * (kt * cs / ms**2 + ks**2 * (ms + mu) / (cs * ms**2)) / 2,
-        "tire_force": W
+        "tyre_force": W
         * (
             cs**2 * kt * (ms + mu) ** 2
             + ks**2 * (ms + mu) ** 3
@@ -185,7 +185,7 @@ def lyapunov_variances(car: QuarterCar, intensity: float) -> dict[str, float]:
     return {
         "travel": P[0, 0],
         "body_acceleration": acceleration @ P @ acceleration,
-        "tire_force": kt**2 * P[1, 1],
+        "tyre_force": kt**2 * P[1, 1],
     }
 
 
@@ -220,7 +220,7 @@ def test_rms_on_a_dense_iso_road_matches_the_white_noise_closed_form():
     assert rms["travel"] == pytest.approx(math.sqrt(closed["travel"]), rel=1e-6)
     expected = math.sqrt(closed["body_acceleration"])
     assert rms["body_acceleration"] == pytest.approx(expected, rel=1e-6)
-    assert rms["tire_force"] == pytest.approx(math.sqrt(closed["tire_force"]), rel=2e-3)
+    assert rms["tyre_force"] == pytest.approx(math.sqrt(closed["tyre_force"]), rel=2e-3)
 
 
 # --------------------------------------------------------------------------- designs
@@ -289,8 +289,8 @@ def test_wheelbase_delay_option_and_decoupled_axles():
         expected = rms_response(quarter, road)["travel"]
         assert delayed[name] == pytest.approx(expected, rel=1e-11)
         assert in_phase[name] == pytest.approx(expected, rel=1e-11)
-    expected = rms_response(rear, road)["tire_force"]
-    assert delayed["tire_force_rear"] == pytest.approx(expected, rel=1e-11)
+    expected = rms_response(rear, road)["tyre_force"]
+    assert delayed["tyre_force_rear"] == pytest.approx(expected, rel=1e-11)
     assert abs(delayed["pitch"] / in_phase["pitch"] - 1.0) > 0.05
 
 
@@ -399,6 +399,6 @@ def test_tyre_designs_are_batched_like_any_parameter():
     single = rms_response(HalfCar(a=1.2, b=1.3), PERIODIC_ROAD, SPEED)
     assert lever["pitch"][0] == pytest.approx(single["pitch"], rel=1e-12)
     one = rms_response(HalfCar(), PERIODIC_ROAD, SPEED, designs=[[2e5]], parameters="k1")
-    assert one["tire_force_front"][0] == pytest.approx(
-        rms_response(HalfCar(k1=2e5), PERIODIC_ROAD, SPEED)["tire_force_front"], rel=1e-12
+    assert one["tyre_force_front"][0] == pytest.approx(
+        rms_response(HalfCar(k1=2e5), PERIODIC_ROAD, SPEED)["tyre_force_front"], rel=1e-12
     )

@@ -74,7 +74,7 @@ def test_outputs_are_the_corner_travels_and_tyre_loads():
     h = CAR.tw / 2
     assert y["travel_front_left"] == pytest.approx(z[0] + CAR.a * z[1] + h * z[2] - z[3])
     assert y["travel_rear_right"] == pytest.approx(z[0] - CAR.b * z[1] - h * z[2] - z[6])
-    assert y["tire_force_front_right"] == pytest.approx(CAR.k1 * (q[1] - z[4]))
+    assert y["tyre_force_front_right"] == pytest.approx(CAR.k1 * (q[1] - z[4]))
     assert y["roll"] == z[2] and not S1.any()
     assert S2[CAR.outputs.index("roll_acceleration"), 2] == 1.0
 
@@ -110,8 +110,8 @@ def test_the_symmetric_limit_is_the_half_car_to_1e_12(road):
     for side in ("left", "right"):
         for axle in ("front", "rear"):
             assert full[f"travel_{axle}_{side}"] == pytest.approx(half[f"travel_{axle}"], rel=1e-12)
-            assert 2 * full[f"tire_force_{axle}_{side}"] == pytest.approx(
-                half[f"tire_force_{axle}"], rel=1e-12
+            assert 2 * full[f"tyre_force_{axle}_{side}"] == pytest.approx(
+                half[f"tyre_force_{axle}"], rel=1e-12
             )
     assert full["roll"] == 0.0 and full["roll_acceleration"] == 0.0
     # every half-car mode is a full-car mode (the other three are roll and the wheels' roll)

@@ -382,8 +382,8 @@ def direct_response(car, frequency, output, velocity=20.0):
         "body_acceleration": -(w**2) * zs,
         "travel_front": zs + car.a * theta - z1,
         "travel_rear": zs - car.b * theta - z2,
-        "tire_force_front": car.k1 * (q[0] - z1),
-        "tire_force_rear": car.k2 * (q[1] - z2),
+        "tyre_force_front": car.k1 * (q[0] - z1),
+        "tyre_force_rear": car.k2 * (q[1] - z2),
     }[output]
 
 
@@ -406,7 +406,7 @@ def test_the_rank_one_cases_are_the_responses_of_the_cars_themselves():
     hidden = _fit_cases(hidden=True)
     rear = hidden[0]
     for mu, H in zip(np.r_[rear.args[0], rear.args[2]], np.r_[rear.args[1], rear.expected]):
-        assert np.isclose(direct_response(car.replace(k2=car.k2 + mu), 11.0, "tire_force_rear"), H)
+        assert np.isclose(direct_response(car.replace(k2=car.k2 + mu), 11.0, "tyre_force_rear"), H)
 
 
 @pytest.mark.parametrize(

@@ -147,8 +147,8 @@ def test_state_space_shapes_and_names():
         "pitch_acceleration",
         "travel_front",
         "travel_rear",
-        "tire_force_front",
-        "tire_force_rear",
+        "tyre_force_front",
+        "tyre_force_rear",
     ):
         assert name in system.outputs
 
@@ -168,8 +168,8 @@ def test_outputs_follow_their_definitions():
     assert y["pitch_acceleration"] == pytest.approx(accelerations[1])
     assert y["travel_front"] == pytest.approx(zs + car.a * theta - z1)
     assert y["travel_rear"] == pytest.approx(zs - car.b * theta - z2)
-    assert y["tire_force_front"] == pytest.approx(car.k1 * (q[0] - z1))
-    assert y["tire_force_rear"] == pytest.approx(car.k2 * (q[1] - z2))
+    assert y["tyre_force_front"] == pytest.approx(car.k1 * (q[0] - z1))
+    assert y["tyre_force_rear"] == pytest.approx(car.k2 * (q[1] - z2))
 
 
 def test_static_gain_of_the_frequency_response():
@@ -257,11 +257,11 @@ def test_decoupled_axle_responses_equal_quarter_car_responses():
         out["travel_rear"][:, 1], rear.frequency_response(f, output="travel")
     )
     np.testing.assert_allclose(out["travel_front"][:, 1], 0.0, atol=1e-12)
-    tire_front = front.frequency_response(f, output="tire_force")
-    tire_rear = rear.frequency_response(f, output="tire_force")
-    np.testing.assert_allclose(out["tire_force_front"][:, 0], tire_front)
-    np.testing.assert_allclose(out["tire_force_rear"][:, 1], tire_rear)
-    np.testing.assert_allclose(out["tire_force_rear"][:, 0], 0.0, atol=1e-6)
+    tyre_front = front.frequency_response(f, output="tyre_force")
+    tyre_rear = rear.frequency_response(f, output="tyre_force")
+    np.testing.assert_allclose(out["tyre_force_front"][:, 0], tyre_front)
+    np.testing.assert_allclose(out["tyre_force_rear"][:, 1], tyre_rear)
+    np.testing.assert_allclose(out["tyre_force_rear"][:, 0], 0.0, atol=1e-6)
     # The centre of gravity moves as the lever average of the two body corners.
     lever = car.a + car.b
     np.testing.assert_allclose(

@@ -202,8 +202,8 @@ def test_which_outputs_have_a_fixed_map():
     form = low_rank.rank_one_form(vehicle)
     fixed = dict(zip(vehicle.outputs, form.fixed))
     # the tyre forces k1 (q1 - z1) and k2 (q2 - z2) change with the tyres; the rest do not
-    assert not fixed["tire_force_front"] and not fixed["tire_force_rear"]
-    assert all(fixed[name] for name in vehicle.outputs if not name.startswith("tire_force"))
+    assert not fixed["tyre_force_front"] and not fixed["tyre_force_rear"]
+    assert all(fixed[name] for name in vehicle.outputs if not name.startswith("tyre_force"))
 
 
 def test_a_tyre_is_a_rank_one_change_of_its_wheel():

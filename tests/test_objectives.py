@@ -70,7 +70,7 @@ def test_any_vehicle_and_any_parameters():
 
 def test_available_objectives_and_units():
     units = available_objectives(SeatedHalfCar().vehicle())
-    assert units["seat_acceleration_wk"] == "m/s^2" and units["tire_force_front"] == "N"
+    assert units["seat_acceleration_wk"] == "m/s^2" and units["tyre_force_front"] == "N"
     assert "pitch_acceleration_wk" not in units  # Wk applies to the vertical comfort outputs
     assert UNITS == {name: available_objectives(HalfCar().vehicle())[name] for name in OBJECTIVES}
 

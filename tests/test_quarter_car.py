@@ -77,7 +77,7 @@ def test_frequency_response_matches_direct_solve_and_scipy_freqresp():
         assert car.frequency_response(f[index], output="body_acceleration") == pytest.approx(
             -(w**2) * z[0]
         )
-        assert car.frequency_response(f[index], output="tire_force") == pytest.approx(
+        assert car.frequency_response(f[index], output="tyre_force") == pytest.approx(
             car.kt * (1 - z[1])
         )
     system = car.state_space()
@@ -108,7 +108,7 @@ def test_state_space_outputs_are_consistent_with_the_equations():
     assert xdot[3] == pytest.approx((force - car.kt * (zu - q)) / car.mu)
     assert y["body_acceleration"] == pytest.approx(xdot[2])
     assert y["travel"] == pytest.approx(zs - zu)
-    assert y["tire_force"] == pytest.approx(car.kt * (q - zu))
+    assert y["tyre_force"] == pytest.approx(car.kt * (q - zu))
 
 
 def test_frozen_and_replace():

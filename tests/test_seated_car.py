@@ -80,7 +80,7 @@ def test_outputs_are_the_named_combinations():
     assert y["seat_acceleration"] == a[4]
     assert y["seat_travel"] == pytest.approx(z[4] - z[0] - CAR.seat_position * z[1])
     assert y["travel_front"] == pytest.approx(z[0] + CAR.a * z[1] - z[2])
-    assert y["tire_force_rear"] == pytest.approx(CAR.k2 * (q[1] - z[3]))
+    assert y["tyre_force_rear"] == pytest.approx(CAR.k2 * (q[1] - z[3]))
     assert CAR.vehicle().unit_of["seat_acceleration_wk"] == "m/s^2"
 
 

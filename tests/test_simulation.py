@@ -177,8 +177,8 @@ def test_batch_rk45_equals_per_design_solve_ivp_within_tolerance(road):
         "pitch_acceleration",
         "travel_front",
         "travel_rear",
-        "tire_force_front",
-        "tire_force_rear",
+        "tyre_force_front",
+        "tyre_force_rear",
     ):
         peak = np.abs(reference[name]).max(axis=1, keepdims=True)
         assert np.all(np.abs(ours[name] - reference[name]) <= 1e-4 * peak), name
@@ -298,7 +298,7 @@ def test_quarter_car_outputs():
         "body_displacement",
         "body_acceleration",
         "travel",
-        "tire_force",
+        "tyre_force",
         "body_acceleration_wk",
     }
     assert result.road.shape == (501, 1)

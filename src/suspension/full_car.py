@@ -51,10 +51,10 @@ FULL_CAR_OUTPUTS = (
     "travel_front_right",
     "travel_rear_left",
     "travel_rear_right",
-    "tire_force_front_left",
-    "tire_force_front_right",
-    "tire_force_rear_left",
-    "tire_force_rear_right",
+    "tyre_force_front_left",
+    "tyre_force_front_right",
+    "tyre_force_rear_left",
+    "tyre_force_rear_right",
 )
 """Names of the full car's outputs, in the row order of its output matrices."""
 
@@ -149,14 +149,14 @@ class FullCar(LinearModel):
     outputs = FULL_CAR_OUTPUTS
     """``body_displacement`` zs (m), ``pitch`` theta and ``roll`` phi (rad), their
     accelerations (m/s^2, rad/s^2), the four ``travel_*`` = body point above the corner minus
-    its wheel (m, positive in extension) and the four ``tire_force_*`` = kt (q - zw) (N,
+    its wheel (m, positive in extension) and the four ``tyre_force_*`` = kt (q - zw) (N,
     dynamic tyre loads, positive in compression)."""
     output_units = FULL_CAR_UNITS
     design_parameters = ("k3", "k4", "c1", "c2")
     """The paper's four design variables, each shared by the left and right corner of its axle."""
     tyre_parameters = ("k1", "k2")
     travel_outputs = tuple(f"travel_{corner[0]}" for corner in CORNERS)
-    tyre_force_outputs = tuple(f"tire_force_{corner[0]}" for corner in CORNERS)
+    tyre_force_outputs = tuple(f"tyre_force_{corner[0]}" for corner in CORNERS)
     default_objectives = ("body_acceleration", "travel_front_left", "travel_rear_left")
     """The paper's three on the left side (the car and the two tracks' statistics are alike on
     both sides); a travel limit constrains all four corners."""

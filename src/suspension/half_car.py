@@ -49,8 +49,8 @@ HALF_CAR_OUTPUTS = (
     "pitch_acceleration",
     "travel_front",
     "travel_rear",
-    "tire_force_front",
-    "tire_force_rear",
+    "tyre_force_front",
+    "tyre_force_rear",
 )
 """Names of the half-car outputs, in the row order of its output matrices."""
 
@@ -143,14 +143,14 @@ class HalfCar(LinearModel):
     """Names of the outputs: ``body_displacement`` zs (m), ``pitch`` theta (rad),
     ``body_acceleration`` zs'' (m/s^2, vertical at the centre of gravity),
     ``pitch_acceleration`` theta'' (rad/s^2), ``travel_front`` = zs + a theta - z1 and
-    ``travel_rear`` = zs - b theta - z2 (m, positive in extension), ``tire_force_front`` =
-    k1 (q1 - z1) and ``tire_force_rear`` = k2 (q2 - z2) (N, dynamic tyre loads, positive in
+    ``travel_rear`` = zs - b theta - z2 (m, positive in extension), ``tyre_force_front`` =
+    k1 (q1 - z1) and ``tyre_force_rear`` = k2 (q2 - z2) (N, dynamic tyre loads, positive in
     compression)."""
     output_units = HALF_CAR_UNITS
     design_parameters = DESIGN_PARAMETERS
     tyre_parameters = ("k1", "k2")
     travel_outputs = ("travel_front", "travel_rear")
-    tyre_force_outputs = ("tire_force_front", "tire_force_rear")
+    tyre_force_outputs = ("tyre_force_front", "tyre_force_rear")
     default_objectives = ("body_acceleration", "travel_front", "travel_rear")
     """The paper's three: RMS body acceleration, RMS front and rear travel."""
     report_outputs = ("body_acceleration",) + travel_outputs + tyre_force_outputs
@@ -245,8 +245,8 @@ class HalfCar(LinearModel):
         S2[:, 3, 1] = 1.0  # pitch_acceleration = theta''
         S0[:, 4, 0], S0[:, 4, 1], S0[:, 4, 2] = 1.0, p["a"], -1.0  # travel_front = zs + a th - z1
         S0[:, 5, 0], S0[:, 5, 1], S0[:, 5, 3] = 1.0, -p["b"], -1.0  # travel_rear = zs - b th - z2
-        S0[:, 6, 2], D[:, 6, 0] = -p["k1"], p["k1"]  # tire_force_front = k1 (q1 - z1)
-        S0[:, 7, 3], D[:, 7, 1] = -p["k2"], p["k2"]  # tire_force_rear = k2 (q2 - z2)
+        S0[:, 6, 2], D[:, 6, 0] = -p["k1"], p["k1"]  # tyre_force_front = k1 (q1 - z1)
+        S0[:, 7, 3], D[:, 7, 1] = -p["k2"], p["k2"]  # tyre_force_rear = k2 (q2 - z2)
         return {"S0": S0, "S1": np.zeros((N, 8, 4)), "S2": S2, "D": D}
 
     def wheelbase_filter_frequencies(self, velocity: float, count: int) -> np.ndarray:

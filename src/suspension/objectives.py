@@ -28,7 +28,7 @@ from suspension.vehicle import as_vehicle
 PAPER_OBJECTIVES = ("body_acceleration", "travel_front", "travel_rear")
 """The paper's objectives: RMS body acceleration (m/s^2), RMS front and rear travel (m)."""
 
-OPTIONAL_OBJECTIVES = ("tire_force_front", "tire_force_rear", "body_acceleration_wk")
+OPTIONAL_OBJECTIVES = ("tyre_force_front", "tyre_force_rear", "body_acceleration_wk")
 """Further objectives of a half-car: RMS dynamic tyre loads (N) and Wk-weighted body
 acceleration (m/s^2). Any output of the vehicle, and the Wk-weighted version ``name_wk`` of each
 of its comfort outputs, is an objective (:func:`available_objectives`)."""

@@ -17,7 +17,7 @@ import numpy as np
 
 from suspension.vehicle import LinearModel, Parameter
 
-QUARTER_CAR_OUTPUTS = ("body_displacement", "body_acceleration", "travel", "tire_force")
+QUARTER_CAR_OUTPUTS = ("body_displacement", "body_acceleration", "travel", "tyre_force")
 
 
 @dataclass(frozen=True)
@@ -64,16 +64,16 @@ class QuarterCar(LinearModel):
     input_tracks = (0,)
     outputs = QUARTER_CAR_OUTPUTS
     """Names of the outputs: ``body_displacement`` (m), ``body_acceleration`` (m/s^2),
-    ``travel`` = zs - zu (m, positive in extension) and ``tire_force`` = kt (q - zu) (N, the
+    ``travel`` = zs - zu (m, positive in extension) and ``tyre_force`` = kt (q - zu) (N, the
     dynamic tyre load, positive in compression)."""
     output_units = ("m", "m/s^2", "m", "N")
     design_parameters = ("ks", "cs")
     """The parameters a ``designs`` array replaces by default: the suspension spring and damper."""
     tyre_parameters = ("kt",)
     travel_outputs = ("travel",)
-    tyre_force_outputs = ("tire_force",)
+    tyre_force_outputs = ("tyre_force",)
     default_objectives = ("body_acceleration", "travel")
-    report_outputs = ("body_acceleration", "travel", "tire_force")
+    report_outputs = ("body_acceleration", "travel", "tyre_force")
 
     def tuned_elements(self) -> tuple[tuple[str, str, float, str], ...]:
         """The suspension spring, its damper, the body mass it carries (kg) and its band."""
@@ -102,7 +102,7 @@ class QuarterCar(LinearModel):
         S0 = np.zeros((N, 4, 2))
         S0[:, 0, 0] = 1.0  # body_displacement = zs
         S0[:, 2] = (1.0, -1.0)  # travel = zs - zu
-        S0[:, 3, 1] = -p["kt"]  # tire_force = kt (q - zu)
+        S0[:, 3, 1] = -p["kt"]  # tyre_force = kt (q - zu)
         S2 = np.zeros((N, 4, 2))
         S2[:, 1, 0] = 1.0  # body_acceleration = zs''
         D = np.zeros((N, 4, 1))

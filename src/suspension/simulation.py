@@ -549,8 +549,8 @@ def simulate(
     SimulationResult
         ``t``, ``states`` and the outputs (for a HalfCar: ``body_displacement``, ``pitch``,
         ``body_acceleration``, ``pitch_acceleration``, ``travel_front``, ``travel_rear``,
-        ``tire_force_front``, ``tire_force_rear``; for a QuarterCar: ``body_displacement``,
-        ``body_acceleration``, ``travel``, ``tire_force``), plus the weighted ones.
+        ``tyre_force_front``, ``tyre_force_rear``; for a QuarterCar: ``body_displacement``,
+        ``body_acceleration``, ``travel``, ``tyre_force``), plus the weighted ones.
     """
     velocity = check.velocity(velocity, getattr(road, "velocity", None))
     duration = check.positive("duration", duration, "s")

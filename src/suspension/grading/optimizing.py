@@ -438,7 +438,7 @@ def _results_cases(hidden=False):
         ),
         (
             tyres,
-            ("body_acceleration", "tire_force_front"),
+            ("body_acceleration", "tyre_force_front"),
             ("k3", "k4", "c1", "c2", "k1", "k2"),
             "2 objectives and 6 design variables (the tyres optimized too)",
         ),
@@ -657,7 +657,7 @@ def _fit_cases(hidden=False):
     if hidden:
         k2_fit = np.array([-60e3, 20e3, 90e3])  # N/m, changes of the rear tyre
         k2_new = np.array([-90e3, -20e3, 50e3, 150e3])
-        H = _responses(car, "k2", car.k2 + np.r_[k2_fit, k2_new], 11.0, "tire_force_rear")
+        H = _responses(car, "k2", car.k2 + np.r_[k2_fit, k2_new], 11.0, "tyre_force_rear")
         c2_fit = np.array([-900.0, 300.0, 1500.0])  # N s/m, changes of the rear damper
         c2_new = np.array([-1200.0, -400.0, 700.0, 3000.0])
         H_c = _responses(car, "c2", car.c2 + np.r_[c2_fit, c2_new], 2.0, "travel_rear")
