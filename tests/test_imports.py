@@ -1,8 +1,8 @@
 """What importing the package and running ``suspension evaluate`` load (behaviour, not timing).
 
 Each check runs in a fresh interpreter and reads ``sys.modules`` there: the package and the
-frequency-domain evaluation need numpy, scipy.linalg and the models, not the digital filter
-design (scipy.signal), the time-domain integrators (scipy.integrate) or plotting (matplotlib).
+frequency-domain evaluation need numpy and the models, not the modes' eigensolver
+(scipy.linalg), the digital filter design (scipy.signal), the time-domain integrators (scipy.integrate) or plotting (matplotlib).
 """
 
 from __future__ import annotations
@@ -16,7 +16,7 @@ from pathlib import Path
 import pytest
 
 SOURCE = str(Path(__file__).resolve().parents[1] / "src")
-HEAVY = ("scipy.signal", "scipy.integrate", "matplotlib", "anywidget")
+HEAVY = ("scipy.linalg", "scipy.signal", "scipy.integrate", "matplotlib", "anywidget")
 #: The package's own modules that the frequency-domain evaluation of a design does not use.
 UNUSED = ("suspension.integrate", "suspension.multiobjective", "suspension.simulation")
 
@@ -96,3 +96,8 @@ def test_an_unknown_attribute_is_still_an_attribute_error():
 def test_star_import_gives_every_public_name():
     code = "from suspension import *\nassert callable(simulate) and SimulationResult\n"
     assert "scipy.integrate" in loaded_after(code)
+
+
+def test_the_modes_import_scipy_linalg_when_they_are_used():
+    code = "from suspension import HalfCar\nassert HalfCar().natural_frequencies().shape == (4,)"
+    assert "scipy.linalg" in loaded_after(code)

@@ -4,9 +4,10 @@ The small package behind the course-book: vehicle models (quarter-car, half-car,
 half-car, full car) described as data (:class:`LinearVehicle`), random roads,
 integrators, ride-comfort objectives and NSGA-II. Units are SI everywhere.
 
-``import suspension`` costs numpy, scipy.linalg, the models and the frequency-domain solvers:
-the rest is imported when first used -- the integrators, NSGA-II and the time-domain
-simulation (scipy.integrate) on first access to their names here, the digital Wk filter
+``import suspension`` costs numpy, the models and the frequency-domain solvers: the rest is
+imported when first used -- the integrators, NSGA-II and the time-domain simulation
+(scipy.integrate) on first access to their names here, the modes' eigensolver (scipy.linalg)
+inside :func:`~suspension.linear.undamped_modes`, the digital Wk filter
 (scipy.signal) inside :func:`~suspension.comfort.wk_filter`, plotting (matplotlib) and the
 widgets in their own modules. So ``suspension evaluate`` pays for what it uses.
 """

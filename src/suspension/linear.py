@@ -17,7 +17,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-import scipy.linalg
 
 
 @dataclass(frozen=True)
@@ -90,6 +89,8 @@ def undamped_modes(M, K):
         Column ``i`` is the mode shape of ``frequencies[i]``, scaled so that its largest
         entry (in absolute value) is +1.
     """
+    import scipy.linalg  # here, not at the top: only the modes need it (0.2 s to import)
+
     omega_squared, shapes = scipy.linalg.eigh(K, M)
     order = np.argsort(omega_squared)
     omega_squared, shapes = omega_squared[order], shapes[:, order]
