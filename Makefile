@@ -57,7 +57,9 @@ $(PANEL_STAMP): $(wildcard src/suspension/widgets/*.js src/suspension/widgets/js
 	rm -rf _build/.jupyter_cache
 	mkdir -p _build && touch $@
 
+# The notebooks are executed first in parallel (one per CPU) into the build's execution cache.
 book: $(STAMP) $(ASSETS) $(PANEL_STAMP)
+	PATH="$(CURDIR)/$(BIN):$$PATH" $(BIN)/python tools/execute_notebooks.py .
 	PATH="$(CURDIR)/$(BIN):$$PATH" $(BIN)/jupyter-book build . -W -n --keep-going
 	$(BIN)/python tools/build_slides.py _build
 	@echo "Book written to: $(CURDIR)/_build/html/index.html (slides in _build/html/slides/)"

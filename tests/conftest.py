@@ -4,9 +4,12 @@ from __future__ import annotations
 
 import contextlib
 import os
+import shlex
 import shutil
+import signal
 import subprocess
 import sys
+import tempfile
 from pathlib import Path
 
 import pytest
@@ -14,10 +17,86 @@ import pytest
 ROOT = Path(__file__).resolve().parents[1]
 
 
+#: Fixtures that read the built book: a test needing one of them waits for the build.
+BOOK_FIXTURES = {"built_book", "book_html"}
+#: The strict build running in the background (started at collection), and where it writes.
+_BUILD: dict = {}
+
+
+def _needs_book(item) -> bool:
+    return bool(BOOK_FIXTURES & set(getattr(item, "fixturenames", ())))
+
+
+def _build_environment() -> dict:
+    return dict(os.environ, PATH=f"{Path(sys.executable).parent}{os.pathsep}{os.environ['PATH']}")
+
+
+def _start_build() -> None:
+    """Start the strict book build (-W -n --keep-going) in a temporary folder, in the
+    background: the tests that do not read the book run meanwhile. Its notebooks execute
+    first, in parallel, into the book's execution cache (tools/execute_notebooks.py)."""
+    output = Path(tempfile.mkdtemp(prefix="suspension-book-"))
+    log = {name: open(output / f"build.{name}", "w+") for name in ("stdout", "stderr")}  # noqa: SIM115
+    command = [
+        str(Path(sys.executable).with_name("jupyter-book")),
+        "build",
+        str(ROOT),
+        "-W",
+        "-n",
+        "--keep-going",
+        "--path-output",
+        str(output),
+    ]
+    # as `make book` does: the notebooks executed in parallel into the cache, then the build
+    execute = [sys.executable, str(ROOT / "tools" / "execute_notebooks.py"), str(ROOT)]
+    process = subprocess.Popen(
+        ["sh", "-c", f"{shlex.join(execute)} && exec {shlex.join(command)}"],
+        stdout=log["stdout"],
+        stderr=log["stderr"],
+        text=True,
+        env=_build_environment(),
+        cwd=ROOT,
+        start_new_session=True,  # stopped as a group (with its kernels) if the session ends early
+    )
+    _BUILD.update(process=process, output=output, log=log, command=command)
+
+
+def pytest_collection_modifyitems(session, config, items):
+    """Run the test modules that read the built book last, each module's tests in their own
+    order, and start the book build now, so that it runs while the other tests do."""
+    needing = {item.module.__name__ for item in items if _needs_book(item)}
+    if not needing:
+        return
+    items[:] = [item for item in items if item.module.__name__ not in needing] + [
+        item for item in items if item.module.__name__ in needing
+    ]
+    if os.environ.get("SUSPENSION_BUILT_BOOK") or os.environ.get("SUSPENSION_BUILT_HTML"):
+        return
+    for needed in ("require.js", "slides/reveal.js/dist/reveal.js"):
+        if not (ROOT / "book" / "vendor" / needed).exists():
+            return  # built_book fails with the reason
+    _start_build()
+
+
+def pytest_unconfigure(config):
+    """Stop a build still running (an interrupted session) and remove its folder."""
+    process = _BUILD.get("process")
+    if process is None:
+        return
+    if process.poll() is None:
+        with contextlib.suppress(ProcessLookupError):
+            os.killpg(process.pid, signal.SIGKILL)
+        process.wait()
+    for handle in _BUILD["log"].values():
+        handle.close()
+    shutil.rmtree(_BUILD["output"], ignore_errors=True)
+
+
 @pytest.fixture(scope="session")
-def built_book(tmp_path_factory):
-    """Build the whole book strictly (-W -n --keep-going) into a temporary folder, then the
-    chapters' slides from its executed notebooks (tools/build_slides.py, as `make book` does).
+def built_book():
+    """The whole book built strictly (-W -n --keep-going) into a temporary folder (started in
+    the background at collection), then the chapters' slides from its executed notebooks
+    (tools/build_slides.py, as `make book` does).
 
     Returns the ``CompletedProcess`` of the book build (the slide build's output appended to
     its stdout, a failure of it to its stderr and return code) and the path of the HTML folder.
@@ -29,44 +108,34 @@ def built_book(tmp_path_factory):
     for needed in ("require.js", "slides/reveal.js/dist/reveal.js"):
         if not (ROOT / "book" / "vendor" / needed).exists():
             pytest.fail("book/vendor is incomplete: run `make assets` (make test does it)")
-    output = tmp_path_factory.mktemp("book")
-    jupyter_book = Path(sys.executable).with_name("jupyter-book")
-    environment = dict(
-        os.environ, PATH=f"{Path(sys.executable).parent}{os.pathsep}{os.environ['PATH']}"
-    )
-    process = subprocess.run(
-        [
-            str(jupyter_book),
-            "build",
-            str(ROOT),
-            "-W",
-            "-n",
-            "--keep-going",
-            "--path-output",
-            str(output),
-        ],
-        capture_output=True,
-        text=True,
-        env=environment,
-        cwd=ROOT,
-        timeout=1800,
-    )
-    if process.returncode == 0:
+    if "process" not in _BUILD:
+        _start_build()
+    process, output = _BUILD["process"], _BUILD["output"]
+    try:
+        returncode = process.wait(timeout=1800)
+    except subprocess.TimeoutExpired:
+        os.killpg(process.pid, signal.SIGKILL)
+        raise
+    stdout, stderr = (_BUILD["log"][name] for name in ("stdout", "stderr"))
+    stdout.seek(0)
+    stderr.seek(0)
+    build = subprocess.CompletedProcess(_BUILD["command"], returncode, stdout.read(), stderr.read())
+    if build.returncode == 0:
         slides = subprocess.run(
             [sys.executable, str(ROOT / "tools" / "build_slides.py"), str(output / "_build")],
             capture_output=True,
             text=True,
-            env=environment,
+            env=_build_environment(),
             cwd=ROOT,
             timeout=600,
         )
-        process = subprocess.CompletedProcess(
-            process.args,
+        build = subprocess.CompletedProcess(
+            build.args,
             slides.returncode,
-            process.stdout + slides.stdout,
-            process.stderr + slides.stderr,
+            build.stdout + slides.stdout,
+            build.stderr + slides.stderr,
         )
-    return process, output / "_build" / "html"
+    return build, output / "_build" / "html"
 
 
 @pytest.fixture(scope="module")

@@ -12,7 +12,6 @@ numbers are solve_rk45's. No console error, no request to another host.
 from __future__ import annotations
 
 import json
-import os
 import shutil
 from pathlib import Path
 
@@ -406,16 +405,6 @@ def test_the_panels_render_in_the_static_widget_manager(browser, tmp_path):
     assert not errors, errors
     assert all(url.startswith(("file:", "blob:", "data:")) for url in requests), requests
     page.context.close()
-
-
-@pytest.fixture(scope="module")
-def book_html(request):
-    """The built book: SUSPENSION_BUILT_HTML (an existing build) or the session's strict build."""
-    existing = os.environ.get("SUSPENSION_BUILT_HTML")
-    if existing:
-        return Path(existing)
-    _, html = request.getfixturevalue("built_book")
-    return html
 
 
 BOOK_RUN_PANELS = {"04_runge_kutta": "rk", "06_nsga2": "zdt", "07_optimizing": "nsga2"}
