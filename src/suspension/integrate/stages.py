@@ -116,6 +116,7 @@ class SystemStages:
         self.error_order = tableau.error_order
 
     def attempt(self, t, y, h):
+        """One trial step of size ``h`` (s) from ``y`` at ``t`` (s): ``(y_new, norm)``."""
         if self.f is None:
             self.f = self.fun(t, y)  # not FSAL: the first stage of this step costs an evaluation
         y_new, K = rk_step(self.fun, t, y, self.f, h, self.tableau)
