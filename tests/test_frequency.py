@@ -346,14 +346,15 @@ def test_weighting_hook():
         rms_response(car, PERIODIC_ROAD, SPEED, weighting={"w": ("pitch", lambda f: 1.0)})
 
 
-def test_undamped_resonance_gives_a_huge_or_infinite_rms():
+def test_undamped_resonance_is_refused_not_a_huge_rms():
+    """Was 7e12 m silently; tests/test_undamped_resonance.py has the criterion's cases."""
     car = HalfCar(c1=0.0, c2=0.0)
     f = car.natural_frequencies()[0]
     road = HarmonicRoad([f / SPEED], [0.01], [0.0])
-    rms = rms_response(car, road, SPEED)
-    assert rms["body_displacement"] > 1e6  # metres: no steady state (rounding keeps it finite)
-    exact = rms_response(car, road, SPEED, designs=[[car.k3, car.k4, 0.0, 0.0]])
-    assert exact["body_displacement"][0] > 1e6
+    with pytest.raises(ValueError, match="undamped mode at 0.8905 Hz"):
+        rms_response(car, road, SPEED)
+    with pytest.raises(ValueError, match="undamped resonance"):
+        rms_response(car, road, SPEED, designs=[[car.k3, car.k4, 0.0, 0.0]])
 
 
 # --------------------------------------------------------------------------- the solver

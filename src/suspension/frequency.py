@@ -414,6 +414,87 @@ def _outputs(vehicle: LinearVehicle, omega_all, delays, items, kind: str, ratios
     return result
 
 
+UNDAMPED_RATIO = 1e-6
+"""Damping ratio below which a mode counts as undamped (:func:`check_resonance`). The design
+bounds of :mod:`suspension.problem` keep every suspension mode's ratio near 0.1 or above; a
+damper of 1e-6 of the critical value lets a resonance ring for some 10^5 periods."""
+
+
+class UndampedResonanceError(ValueError):
+    """A design's steady-state RMS does not exist: an undamped mode inside the road's spectrum."""
+
+
+def undamped_modes(vehicle: LinearVehicle) -> list[tuple[int, float]]:
+    """``(design, natural frequency in Hz)`` of every mode with damping ratio below
+    :data:`UNDAMPED_RATIO`: the eigenvalues ``lambda`` of ``[[0, I], [-M^-1 K, -M^-1 C]]``
+    with ``-Re(lambda) / |lambda|`` that small, ``|lambda| / 2 pi`` their frequency."""
+    M, C, K = (_compact(getattr(vehicle, key)) for key in ("M", "C", "K"))
+    shape = np.broadcast_shapes(M.shape, C.shape, K.shape)
+    n = shape[-1]
+    M, C, K = (np.broadcast_to(X, shape) for X in (M, C, K))
+    try:
+        stiffness, damping = np.linalg.solve(M, K), np.linalg.solve(M, C)
+    except np.linalg.LinAlgError:  # a massless coordinate: no state form, nothing to judge
+        return []
+    A = np.zeros((shape[0], 2 * n, 2 * n))
+    A[:, :n, n:] = np.eye(n)
+    A[:, n:, :n] = -stiffness
+    A[:, n:, n:] = -damping
+    with np.errstate(all="ignore"):
+        lam = np.linalg.eigvals(A)
+    size = np.abs(lam)
+    undamped = (lam.imag > 0.0) & (-lam.real <= UNDAMPED_RATIO * size)
+    modes = [(int(d), float(size[d, k] / (2.0 * np.pi))) for d, k in zip(*np.nonzero(undamped))]
+    return sorted(modes)
+
+
+def _design_label(vehicle: LinearVehicle, design: int, car=None) -> str:
+    """``HalfCar(c1=0, ...)`` for a car's own design, else ``design 3 of the N (k3=..., ...)``."""
+    if not vehicle.batched:
+        return repr(car) if car is not None and not isinstance(car, LinearVehicle) else vehicle.name
+    values = ", ".join(
+        f"{name}={value:.6g}" for name, value in zip(vehicle.parameters, vehicle.designs[design])
+    )
+    if vehicle.size == 1:
+        return f"the design {vehicle.name}({values})"
+    return f"design {design} of {vehicle.size} ({vehicle.name}: {values})"
+
+
+def check_resonance(vehicle: LinearVehicle, frequencies_hz, sums=(), car=None) -> None:
+    """Refuse a steady-state RMS that is dominated by an undamped resonance or not finite.
+
+    An undamped mode (damping ratio below :data:`UNDAMPED_RATIO`) has no steady state: its free
+    vibration never decays, and a harmonic at its frequency drives it without bound. The sum
+    over a road's harmonics then only measures how close the nearest harmonic happens to fall
+    (the RMS of the continuous spectrum the harmonics sample is infinite). So a design is
+    refused when such a mode's frequency ``f_n`` lies within one local harmonic spacing of the
+    nearest harmonic ``f_k`` of the road (the smaller gap from ``f_k`` to its neighbours; every
+    mode inside a random road's band is), or within ``1e-6 f_n`` of it on a road of one
+    harmonic (an amplification above 5 10^5). ``sums`` (arrays over the designs) are also
+    checked to be finite. Raises :class:`UndampedResonanceError` naming the design and the
+    frequency.
+    """
+    f = np.unique(np.asarray(frequencies_hz, dtype=float))
+    for design, f_n in undamped_modes(vehicle) if f.size else []:
+        k = int(np.argmin(np.abs(f - f_n)))
+        gaps = np.diff(f)
+        spacing = min(gaps[max(k - 1, 0) : k + 1]) if gaps.size else 0.0
+        if abs(f[k] - f_n) <= max(spacing, 1e-6 * f_n):
+            raise UndampedResonanceError(
+                f"{_design_label(vehicle, design, car)} has an undamped mode at {f_n:.4g} Hz "
+                f"among the road's harmonics (nearest {f[k]:.4g} Hz): an undamped resonance has "
+                "no steady state, so its RMS is meaningless; give that mode damping (dampers > 0)"
+            )
+    for values in sums:
+        bad = np.flatnonzero(~np.isfinite(np.asarray(values, dtype=float).reshape(-1)))
+        if bad.size:
+            raise UndampedResonanceError(
+                f"{_design_label(vehicle, int(bad[0]), car)} has no finite steady-state RMS on "
+                "this road (a response overflowed or a system was singular: an undamped "
+                "resonance or parameters out of range)"
+            )
+
+
 def _check_velocity(velocity, road):
     return check.velocity(velocity, getattr(road, "velocity", None))
 
@@ -549,10 +630,11 @@ def rms_response(
             g = g**2
         columns.append((vehicle.outputs.index(base), power * g))
     delays = vehicle.delays(v, wheelbase_delay)
+    excited = omega_all[power > 0.0] / (2.0 * np.pi)
+    check_resonance(vehicle, excited, car=car)
     sums = dict(zip(names, _outputs(vehicle, omega_all, delays, columns, "squares", ratios)))
-    # A singular system (an undamped resonance hit exactly) has an unbounded steady state; its
-    # infinite terms may have combined into nan.
-    rms = {name: np.sqrt(np.where(np.isnan(sums[name]), np.inf, sums[name])) for name in names}
+    check_resonance(vehicle, (), sums.values(), car=car)  # an overflow, a singular system
+    rms = {name: np.sqrt(sums[name]) for name in names}
     if not vehicle.batched:
         return {name: float(value[0]) for name, value in rms.items()}
     return rms
