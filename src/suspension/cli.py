@@ -625,8 +625,8 @@ def _refuse_overwrite(paths: dict[str, Path], run_files, generations: int) -> No
     from suspension import results
 
     existing = [name for name, path in paths.items() if path.exists()]
-    if not existing:
-        return
+    if not existing or run_files.holds_only_headers():
+        return  # nothing there, or only this run's headers (stopped right after writing them)
     json_path, checkpoint = paths["--json"], paths["the checkpoint"]
     if json_path.exists():
         try:
@@ -663,10 +663,26 @@ def _refuse_overwrite(paths: dict[str, Path], run_files, generations: int) -> No
             " continue it with --resume, or start it over with --force"
         )
     name = existing[0]
+    text = paths["--output"]
+    if name == "--output" and _starts_with(text, run_files.text_header):
+        raise UserError(
+            f"--output {str(text)!r} holds this run's start but its record {str(json_path)!r} "
+            "is missing, so it cannot be continued; start the run over with --force"
+        )
     raise UserError(
         f"{name} {str(paths[name])!r} exists and is not part of a run with these "
         "settings; choose another name, or overwrite it with --force"
     )
+
+
+def _starts_with(path: Path, header: str) -> bool:
+    """True when the file ``path`` begins with ``header`` (False if it cannot be read)."""
+    expected = header.encode("utf-8")
+    try:
+        with open(path, "rb") as stream:
+            return stream.read(len(expected)) == expected
+    except OSError:
+        return False
 
 
 def _resume(run_files, paths: dict[str, Path], generations: int):
@@ -674,6 +690,15 @@ def _resume(run_files, paths: dict[str, Path], generations: int):
 
     json_path = paths["--json"]
     if not json_path.exists():
+        if run_files.holds_only_headers():  # stopped right after the text file's header
+            run_files.start()
+            return None
+        text = paths["--output"]
+        if _starts_with(text, run_files.text_header):
+            raise UserError(
+                f"--resume: {str(json_path)!r} is missing, so {str(text)!r} (this run's start) "
+                "cannot be continued; start the run over with --force"
+            )
         raise UserError(f"--resume: no results file {str(json_path)!r} to continue from")
     header = results.read_header(json_path)
     if header["run"] != run_files.run:
@@ -800,7 +825,9 @@ def _optimize(arguments) -> int:
         resume_from = None
         if arguments.resume:
             resume_from = _resume(run_files, paths, arguments.generations)
-            if resume_from is not None:
+            if resume_from is None:  # started over: lock the new record
+                held.enter_context(files.RecordLock(paths["--json"], "--json"))
+            else:
                 _verify_resumed(
                     problem,
                     resume_from,

@@ -601,6 +601,28 @@ class RunFiles:
         self.checkpoint = checkpoint
         return checkpoint
 
+    def holds_only_headers(self) -> bool:
+        """True when the run's files hold nothing but this run's headers: no checkpoint, and
+        the text file and the JSON record each missing or byte for byte this run's header
+        (one of them there). A run stopped right after writing its headers -- a full disk while
+        the second was written, say -- left them: starting it again loses nothing."""
+        if self.checkpoint_path.exists():
+            return False
+        present = False
+        for path, header in (
+            (self.text_path, self.text_header),
+            (self.json_path, self.json_header),
+        ):
+            if not path.exists():
+                continue
+            expected = header.encode("utf-8")
+            if not path.is_file() or path.stat().st_size != len(expected):
+                return False
+            if path.read_bytes() != expected:
+                return False
+            present = True
+        return present
+
     def _at_most_one_record(self) -> bool:
         """True when the JSON record holds its header and at most one generation's line."""
         with open(self.json_path, "rb") as stream:
