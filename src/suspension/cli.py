@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import argparse
 import contextlib
+import copy
 import os
 import re
 import sys
@@ -26,7 +27,7 @@ import numpy as np
 from suspension import _validation as check
 from suspension import files
 from suspension.registry import OPTIMIZERS, ROADS, VEHICLES
-from suspension.road import COHERENCES, RandomRoad
+from suspension.road import COHERENCES, RandomRoad, TwoTrackRandomRoad
 
 # The options of a car -- its parameters with their units, words, defaults and allowed ranges,
 # its design variables, objectives and travel outputs -- are not written here: they are read
@@ -334,6 +335,26 @@ def _parser(
     road.add_argument(
         "--force", action="store_true", help="overwrite --plot and --data if they exist"
     )
+    tracks = road.add_argument_group("two tracks (--road two-track: a left and a right track)")
+    tracks.add_argument(
+        "--road",
+        choices=_generated_roads(),
+        default=ROADS.default,
+        help="; ".join(f"{name}: {_summary(ROADS.load(name))}" for name in _generated_roads())
+        + f" (default {ROADS.default}); with two tracks --data has a column per track",
+    )
+    tracks.add_argument(
+        "--coherence",
+        choices=COHERENCES,
+        default=COHERENCES[0],
+        help="how the right track follows the left (default isotropic)",
+    )
+    tracks.add_argument(
+        "--track-width",
+        type=float,
+        default=TwoTrackRandomRoad.track_width,
+        help=f"distance between the tracks, m (default {TwoTrackRandomRoad.track_width:g})",
+    )
     for command in (parser, optimize, evaluate, road):  # "-1e-3" is a value, not an option
         command._negative_number_matcher = NEGATIVE_NUMBER
         command._has_negative_number_optionals = []
@@ -368,7 +389,9 @@ def _road(arguments) -> RandomRoad:
     )
     if entry.tracks > 1:
         options["coherence"] = arguments.coherence
-        spacing = _car(arguments).track_spacing()
+        spacing = getattr(arguments, "track_width", None)  # the road command's own option
+        if spacing is None:
+            spacing = _car(arguments).track_spacing()
         if spacing is not None:  # the tracks lie where the car's wheels run
             options["track_width"] = spacing
     return entry(**options)
@@ -984,6 +1007,11 @@ def _road_command(arguments) -> int:
     import matplotlib.pyplot as plt
 
     _check_common(arguments)
+    width = arguments.track_width
+    if not (np.isfinite(width) and 0.0 < width <= 1e3):
+        raise UserError(
+            f"--track-width must be a distance between the tracks in m, > 0, got {width:g}"
+        )
     road = _road(arguments)
     samples = arguments.length / arguments.step + 1
     if samples > ROAD_SAMPLES_LIMIT and not arguments.allow_large:
@@ -1003,16 +1031,23 @@ def _road_command(arguments) -> int:
             raise UserError(
                 f"{option} {str(path)!r} exists; choose another name, or overwrite it with --force"
             )
-    x, h = road.profile()
-    lines = ["x_m,height_m"] + [f"{float(xi)!r},{float(hi)!r}" for xi, hi in zip(x, h)]
+    x, tracks = _track_profiles(road)
+    columns = ["x_m"] + [f"{name}_m" for name in tracks]
+    rows = zip(x, *tracks.values())
+    lines = [",".join(columns)] + [",".join(repr(float(value)) for value in row) for row in rows]
     fig, ax = plt.subplots(figsize=(10, 3))
-    ax.plot(x, 1000 * h, lw=0.8)
+    for name, h in tracks.items():
+        ax.plot(x, 1000 * h, lw=0.8, label=name.replace("_", " ").replace("height", "track"))
+    if len(tracks) > 1:
+        ax.legend(loc="upper right")
     ax.set_xlabel("distance x (m)")
     ax.set_ylabel("height (mm)")
+    rms = _track_rms(road)
     ax.set_title(
         f"ISO 8608 class {arguments.roughness} road, wavelengths "
         f"{arguments.min_wavelength:g}-{arguments.max_wavelength:g} m, "
-        f"RMS {1000 * road.rms_height:.2f} mm"
+        f"RMS {' / '.join(f'{1000 * value:.2f}' for value in rms)} mm"
+        + (f" ({' / '.join(name.split('_')[0] for name in tracks)})" if len(tracks) > 1 else "")
     )
     fig.tight_layout()
     figure = io.BytesIO()
@@ -1027,11 +1062,36 @@ def _road_command(arguments) -> int:
         plt.close(fig)
     files.write_atomically(arguments.data, "\n".join(lines) + "\n", name="--data")
     files.write_atomically(arguments.plot, figure.getvalue(), name="--plot")
-    print(
-        f"wrote {arguments.plot} and {arguments.data} ({x.size} points, "
-        f"RMS height {1000 * road.rms_height:.3f} mm)"
-    )
+    if len(tracks) > 1:
+        left, right = (1000 * value for value in rms)
+        summary = f"two tracks, RMS height left {left:.3f} mm, right {right:.3f} mm"
+    else:
+        summary = f"RMS height {1000 * rms[0]:.3f} mm"
+    print(f"wrote {arguments.plot} and {arguments.data} ({x.size} points, {summary})")
     return 0
+
+
+def _track_profiles(road) -> tuple[np.ndarray, dict[str, np.ndarray]]:
+    """The sampled profile of each track of ``road``: ``{"height": h}`` for a road with one
+    track, ``{"left_height": ..., "right_height": ...}`` for one with two (the CSV columns).
+
+    The right track is sampled as the road samples its left one (one FFT, or chirp-z
+    transforms), on the same points: the road with its harmonics replaced by the right track's.
+    """
+    x, left = road.profile()
+    if getattr(road, "tracks", 1) < 2:
+        return x, {"height": left}
+    right = copy.copy(road)
+    object.__setattr__(right, "harmonics", road.track(1))  # a private copy, never seen outside
+    _, heights = right.profile()
+    return x, {"left_height": left, "right_height": heights}
+
+
+def _track_rms(road) -> list[float]:
+    """RMS height of each track of ``road``, m."""
+    if getattr(road, "tracks", 1) < 2:
+        return [float(road.rms_height)]
+    return [float(road.track(track).rms_height) for track in (0, 1)]
 
 
 COMMANDS = {"optimize": _optimize, "evaluate": _evaluate, "road": _road_command}
