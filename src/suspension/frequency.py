@@ -483,7 +483,8 @@ def check_resonance(vehicle: LinearVehicle, frequencies_hz, sums=(), car=None) -
             raise UndampedResonanceError(
                 f"{_design_label(vehicle, design, car)} has an undamped mode at {f_n:.4g} Hz "
                 f"among the road's harmonics (nearest {f[k]:.4g} Hz): an undamped resonance has "
-                "no steady state, so its RMS is meaningless; give that mode damping (dampers > 0)"
+                "no steady state, so its RMS is meaningless; damp that mode (a damper of 0 "
+                "leaves it undamped, and so does one stiff enough to lock its suspension)"
             )
     for values in sums:
         bad = np.flatnonzero(~np.isfinite(np.asarray(values, dtype=float).reshape(-1)))
@@ -602,6 +603,13 @@ def rms_response(
     dict of str to float or ndarray
         RMS of each output in its own unit (m, rad, m/s^2, rad/s^2, N): a float per output, or an
         array of N values (one per design) when ``designs`` is given.
+
+    Raises
+    ------
+    UndampedResonanceError
+        (a ``ValueError``) for a design with an undamped mode (damping ratio below 1e-6)
+        among the road's harmonics, whose steady state does not exist, or with a non-finite
+        RMS; the message names the design and the frequency (:func:`check_resonance`).
 
     Examples
     --------
