@@ -331,7 +331,12 @@ def _parser(
     road.add_argument(
         "--plot", type=Path, default=Path("road.png"), help="figure file (.png, .pdf, .svg, ...)"
     )
-    road.add_argument("--data", type=Path, default=Path("road.csv"), help="CSV of x (m), h (m)")
+    road.add_argument(
+        "--data",
+        type=Path,
+        default=Path("road.csv"),
+        help="CSV of x (m) and each track's height (m)",
+    )
     road.add_argument(
         "--force", action="store_true", help="overwrite --plot and --data if they exist"
     )
