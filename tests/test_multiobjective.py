@@ -9,6 +9,7 @@ from __future__ import annotations
 import dataclasses
 import itertools
 import math
+import pickle
 
 import numpy as np
 import pytest
@@ -232,9 +233,10 @@ def violation_levels(data, n):
 @given(integer_sets_any_m, st.data())
 def test_fast_rank_equals_paper_sort_on_tied_and_duplicated_points(F, data):
     # Both rules for 3 or more objectives: the matrix for small sets, and (limit 0) the sweeps.
+    # The limit is read where it is defined, fast_sort.py: patching the package's copy does nothing.
     for limit in (mo.RANK_MATRIX_MAX, 0):
         with pytest.MonkeyPatch.context() as patch:
-            patch.setattr(mo, "RANK_MATRIX_MAX", limit)
+            patch.setattr(mo.fast_sort, "RANK_MATRIX_MAX", limit)
             np.testing.assert_array_equal(non_dominated_rank(F), fast_non_dominated_sort(F)[1])
             violation = violation_levels(data, len(F))
             np.testing.assert_array_equal(
@@ -952,3 +954,35 @@ def test_nsga2_rejects_a_changing_number_of_objectives():
 
     with pytest.raises(ValueError, match=r"same number of columns every call, \(8, 2\)"):
         nsga2(unstable, BOUNDS, 8, 3, 0)
+
+
+#: Names other modules, the chapters and the tests take from ``suspension.multiobjective`` that
+#: are not in its ``__all__`` (private internals, settings, the run types of suspension.runs).
+FORMER_MODULE_NAMES = """
+RANK_BLOCK RANK_MATRIX_MAX SBX_EPS MAX_DUPLICATE_RETRIES Checkpoint Generation
+_domination_matrix _constraint_domination_matrix _sort_fronts _pareto_rank _constrained_rank
+_rank_sorted_2d _rank_sorted_3d _rank_sorted_small _rank_sorted_blocked _crowding_distance
+_crowding_of_distinct_points _crowding_by_front _survive _survive_ranked _hypervolume_2d
+_hypervolume_3d _objective_matrix _violation_vector
+""".split()
+
+
+def test_the_package_still_offers_every_name_of_the_former_single_module():
+    for name in (*mo.__all__, *FORMER_MODULE_NAMES):
+        value = getattr(mo, name)
+        home = getattr(value, "__module__", None)
+        if home and home.startswith("suspension.multiobjective."):  # the very object of its file
+            assert getattr(__import__(home, fromlist=[name]), name) is value, name
+
+
+def test_a_result_pickled_when_the_package_was_one_module_still_loads(monkeypatch):
+    result = nsga2(_zdt1, BOUNDS, 8, 3, 0)
+    with monkeypatch.context() as patch:  # the class as the single module named it
+        patch.setattr(NSGA2Result, "__module__", "suspension.multiobjective")
+        old = pickle.dumps(result)
+    assert b"suspension.multiobjective.algorithm" not in old
+    for data in (old, pickle.dumps(result)):
+        loaded = pickle.loads(data)
+        assert type(loaded) is NSGA2Result
+        np.testing.assert_array_equal(loaded.population_X, result.population_X)
+        assert loaded.history[-1].checkpoint.rng_state == result.history[-1].checkpoint.rng_state

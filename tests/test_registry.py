@@ -78,13 +78,17 @@ def test_the_problem_reads_the_declaration(name):
 
 def test_no_module_above_the_vehicles_imports_a_particular_car():
     for module in GENERIC:
-        tree = ast.parse((SOURCE / f"{module}.py").read_text())
-        for node in ast.walk(tree):
-            if isinstance(node, ast.ImportFrom) and node.module:
-                assert node.module.rsplit(".", 1)[-1] not in CAR_MODULES, (module, node.module)
-            if isinstance(node, ast.Import):
-                for alias in node.names:
-                    assert alias.name.rsplit(".", 1)[-1] not in CAR_MODULES, (module, alias.name)
+        package = SOURCE / module  # a package (multiobjective/) is read file by file
+        files = sorted(package.glob("*.py")) if package.is_dir() else [SOURCE / f"{module}.py"]
+        assert files, module
+        for path in files:
+            tree = ast.parse(path.read_text())
+            for node in ast.walk(tree):
+                if isinstance(node, ast.ImportFrom) and node.module:
+                    assert node.module.rsplit(".", 1)[-1] not in CAR_MODULES, (path, node.module)
+                if isinstance(node, ast.Import):
+                    for alias in node.names:
+                        assert alias.name.rsplit(".", 1)[-1] not in CAR_MODULES, (path, alias.name)
 
 
 def test_a_registry_loads_on_demand_and_names_its_choices():
