@@ -127,3 +127,43 @@ def test_cli_says_undamped_resonance_in_one_line(tmp_path):
     lines = process.stderr.strip().splitlines()
     assert len(lines) == 1 and "Traceback" not in process.stderr, process.stderr
     assert "undamped resonance" in lines[0] and " Hz" in lines[0]
+
+
+def _screen(car, designs=None):
+    from suspension.frequency import _screened
+
+    vehicle = car.vehicle() if designs is None else car.vehicle(designs=designs)
+    return _screened(vehicle.M, vehicle.C, vehicle.K)
+
+
+@pytest.mark.parametrize("car", [QuarterCar(), HalfCar(), SeatedHalfCar(), FullCar()], ids=str)
+def test_the_modal_screen_clears_the_optimizer_box_without_eigenvalues(car):
+    """1000 designs drawn in the bounds and every corner: none needs the state matrix's eig."""
+    bounds = np.asarray(default_bounds(car))
+    rng = np.random.default_rng(0)
+    drawn = bounds[:, 0] + (bounds[:, 1] - bounds[:, 0]) * rng.random((1000, len(bounds)))
+    designs = np.vstack([drawn, list(itertools.product(*bounds))])
+    assert not _screen(car, designs).any()
+
+
+@pytest.mark.parametrize(
+    ("car", "why"),
+    [
+        (HalfCar(c1=0.0, c2=0.0), "no damper"),
+        (HalfCar(c1=0.0), "the front undamped"),
+        (FullCar(c1=0.0, c2=0.0), "four equal wheel modes, two by two"),
+        (HalfCar(c1=1e12, c2=1e12), "locked suspension on undamped tyres"),
+        (HalfCar(c1=1e-4, c2=1e-4), "dampers far below critical"),
+    ],
+    ids=lambda value: value if isinstance(value, str) else "",
+)
+def test_the_modal_screen_sends_every_nearly_undamped_design_to_the_eigenvalues(car, why):
+    """Each of these has a mode of damping ratio below 1e-2 (checked by an independent eig of
+    the state matrix), and the screen must not clear it."""
+    vehicle = car.vehicle()
+    n = vehicle.M.shape[-1]
+    Minv = np.linalg.inv(vehicle.M[0])
+    A = np.block([[np.zeros((n, n)), np.eye(n)], [-Minv @ vehicle.K[0], -Minv @ vehicle.C[0]]])
+    poles = scipy.linalg.eigvals(A)
+    assert np.min(-poles.real / np.abs(poles)) < 1e-2, why
+    assert _screen(car).all(), why

@@ -424,19 +424,82 @@ class UndampedResonanceError(ValueError):
     """A design's steady-state RMS does not exist: an undamped mode inside the road's spectrum."""
 
 
+#: The cheap modal screen of :func:`undamped_modes` sends a design to the full eigenvalue
+#: test when a modal damping ratio is below ``SCREEN_RATIOS[0]`` or above ``SCREEN_RATIOS[1]``
+#: (a damper stiff enough to lock its coordinates). Undamped natural frequencies within
+#: ``SCREEN_GAP`` of each other (relatively) count as one cluster of modes.
+SCREEN_RATIOS = (1e-2, 1e2)
+SCREEN_GAP = 1e-3
+
+
+def _screened(M, C, K) -> np.ndarray:
+    """Which designs may have a mode with damping ratio below :data:`UNDAMPED_RATIO`.
+
+    ``C`` is positive semi-definite, so a mode ``K phi - omega^2 M phi + j omega C phi = 0``
+    with real ``omega`` has ``phi^H C phi = 0``, that is ``C phi = 0`` and ``K phi = omega^2 M
+    phi``: an undamped mode shape (or, where frequencies coincide, a combination of shapes)
+    that no damper moves. With the mass-normalized undamped shapes ``Phi`` (a symmetric
+    eigenproblem, cheap) and the modal damping ratios ``R_ij = (Phi^T C Phi)_ij / (2
+    sqrt(omega_i omega_j))`` restricted to each cluster of equal frequencies, such a shape
+    makes a cluster's smallest eigenvalue of ``R`` zero. Where a damper locks its coordinates
+    the locked system's mode is nearly undamped while every modal damping is large. So a design
+    passes the screen (no eigenvalues of the state matrix needed) only when every eigenvalue of
+    every cluster's block of ``R`` lies within :data:`SCREEN_RATIOS`, four decades above
+    :data:`UNDAMPED_RATIO` on the low side.
+    """
+    size = np.broadcast_shapes(M.shape, C.shape, K.shape)[0]
+    with np.errstate(all="ignore"):
+        try:
+            L = np.linalg.cholesky(M)
+        except np.linalg.LinAlgError:  # a mass matrix that is not positive definite: test all
+            return np.ones(size, dtype=bool)
+        Linv = np.linalg.inv(L)
+        omega_squared, V = np.linalg.eigh(Linv @ K @ np.swapaxes(Linv, -1, -2))
+        Phi = np.swapaxes(Linv, -1, -2) @ V
+        omega = np.sqrt(np.abs(omega_squared))
+        scale = 1.0 / np.sqrt(2.0 * omega)
+        R = scale[..., :, None] * (np.swapaxes(Phi, -1, -2) @ C @ Phi) * scale[..., None, :]
+        cluster = np.cumsum(
+            np.concatenate(
+                [
+                    np.zeros_like(omega[..., :1]),
+                    np.diff(omega, axis=-1) >= SCREEN_GAP * omega[..., 1:],
+                ],
+                axis=-1,
+            ),
+            axis=-1,
+        )
+        R = np.where(cluster[..., :, None] == cluster[..., None, :], R, 0.0)
+        if not np.all(np.isfinite(R)):
+            return np.ones(size, dtype=bool)
+        ratios = np.linalg.eigvalsh(R)
+        passes = (
+            np.all(omega_squared > 0.0, axis=-1)
+            & (ratios[..., 0] >= SCREEN_RATIOS[0])
+            & (ratios[..., -1] <= SCREEN_RATIOS[1])
+        )
+    return np.broadcast_to(~passes, (size,))
+
+
 def undamped_modes(vehicle: LinearVehicle) -> list[tuple[int, float]]:
     """``(design, natural frequency in Hz)`` of every mode with damping ratio below
     :data:`UNDAMPED_RATIO`: the eigenvalues ``lambda`` of ``[[0, I], [-M^-1 K, -M^-1 C]]``
-    with ``-Re(lambda) / |lambda|`` that small, ``|lambda| / 2 pi`` their frequency."""
+    with ``-Re(lambda) / |lambda|`` that small, ``|lambda| / 2 pi`` their frequency. Only the
+    designs a cheap modal screen cannot clear (:func:`_screened`) have their eigenvalues
+    computed."""
     M, C, K = (_compact(getattr(vehicle, key)) for key in ("M", "C", "K"))
     shape = np.broadcast_shapes(M.shape, C.shape, K.shape)
     n = shape[-1]
     M, C, K = (np.broadcast_to(X, shape) for X in (M, C, K))
+    suspects = np.flatnonzero(_screened(M, C, K))
+    if not suspects.size:
+        return []
+    M, C, K = M[suspects], C[suspects], K[suspects]
     try:
         stiffness, damping = np.linalg.solve(M, K), np.linalg.solve(M, C)
     except np.linalg.LinAlgError:  # a massless coordinate: no state form, nothing to judge
         return []
-    A = np.zeros((shape[0], 2 * n, 2 * n))
+    A = np.zeros((suspects.size, 2 * n, 2 * n))
     A[:, :n, n:] = np.eye(n)
     A[:, n:, :n] = -stiffness
     A[:, n:, n:] = -damping
@@ -444,7 +507,9 @@ def undamped_modes(vehicle: LinearVehicle) -> list[tuple[int, float]]:
         lam = np.linalg.eigvals(A)
     size = np.abs(lam)
     undamped = (lam.imag > 0.0) & (-lam.real <= UNDAMPED_RATIO * size)
-    modes = [(int(d), float(size[d, k] / (2.0 * np.pi))) for d, k in zip(*np.nonzero(undamped))]
+    modes = [
+        (int(suspects[d]), float(size[d, k] / (2.0 * np.pi))) for d, k in zip(*np.nonzero(undamped))
+    ]
     return sorted(modes)
 
 
