@@ -69,11 +69,6 @@ def _interrupt_during_imports(tmp_path, program: list[str]) -> subprocess.Comple
     return subprocess.CompletedProcess(process.args, process.returncode, stdout, stderr)
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="python -m imports suspension/__init__.py (numpy, scipy) before __main__ can catch "
-    "Ctrl-C; needs a lazy package __init__ (not owned by this change)",
-)
 def test_python_dash_m_during_the_package_imports(tmp_path):
     result = _interrupt_during_imports(
         tmp_path, ["-m", "import runpy\nrunpy.run_module('suspension', run_name='__main__')\n"]

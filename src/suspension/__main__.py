@@ -1,8 +1,8 @@
 """``python -m suspension`` runs the command line (see :mod:`suspension.cli`).
 
-Python imports the package (``suspension/__init__.py``: numpy, scipy.linalg, the models) before
-this module runs, so only a Ctrl-C while the command line itself loads is caught here; the
-console script ``suspension`` (:mod:`suspension_console`) catches one during every import.
+Python imports the package (``suspension/__init__.py``, which imports nothing: its names load
+on first use) before this module runs, so a Ctrl-C while the command line and its numpy load
+is caught here, as the console script ``suspension`` (:mod:`suspension_console`) catches it.
 """
 
 import sys
