@@ -521,43 +521,47 @@ def check_half_car(root, design):
         close(got, np.abs(reference[name][0]))
 
 
+def from_rest_reference(car, road, velocity, history):
+    """The package's run from rest on the history view's time axis, by name: its outputs, the
+    coordinates (the schematic's motion) and the road under each tyre."""
+    t0, dt, count = history["time"]
+    assert t0 == 0.0
+    result = suspension.simulate(car, road, velocity, (count - 1) * dt, dt, method="exact")
+    assert result.t.size == count
+    reference = dict(result.outputs)
+    for k, name in enumerate(result.state_names):
+        reference[name] = result.states[:, k]
+    inputs = ["q"] if result.road.shape[1] == 1 else [f"q{i + 1}" for i in range(2)]
+    for k, name in enumerate(inputs):
+        reference[name] = result.road[:, k]
+    return result, reference
+
+
+def check_histories(got, history, reference):
+    """The panel's histories are the package's from rest (RTOL of each history's peak)."""
+    assert len(got) == len(history["outputs"])
+    for values, output in zip(got, history["outputs"]):
+        want = reference[output["name"]]
+        assert np.allclose(values, want, rtol=0, atol=RTOL * np.abs(want).max()), output["name"]
+
+
 def check_quarter_car(root, design):
     car = suspension.QuarterCar().replace(**design)
     check_modes(root, car, [2, 1], QUARTER_CAR_NAMES)
     spec = root.evaluate("(root) => root.suspension.spec.views")
     results = view_results(root)
     close(results[1]["magnitude"][0], car.transmissibility(spec[1]["frequencies"]))
-    # the bump response: the periodic bump's steady state, synthesized from the package's
-    # frequency response at the exported harmonics
-    road = root.evaluate("(root) => root.suspension.spec.roads.bump")
-    bump = suspension.BumpRoad(peak=0.05, length=1.0)
-    x = np.arange(40_000) * 0.005
-    h = sum(
-        a * np.cos(2 * np.pi * n * x) - b * np.sin(2 * np.pi * n * x)
-        for n, a, b in zip(road["wavenumbers"], road["re"], road["im"])
-    )
-    assert np.max(np.abs(h - bump.profile(x)[1])) < 1e-3 * 0.05  # the series is the bump
+    # the bump response from rest, as the text says: simulate(..., method="exact")
     index = next(i for i, view in enumerate(spec) if view["type"] == "history")
     history = spec[index]
-    t0, dt, count = history["time"]
-    t = t0 + dt * np.arange(count)
-    f = np.array(road["wavenumbers"]) * history["velocity"]
-    phasors = np.array(road["re"]) + 1j * np.array(road["im"])
-
-    def steady(H):
-        return (H * phasors * np.exp(2j * np.pi * f * t[:, None])).real.sum(axis=1)
-
-    expected = {
-        name: steady(car.frequency_response(f, output=name))
-        for name in ("body_displacement", "travel")
-    }
-    # the schematic's motion: body zs, wheel zu = zs - travel, road q under the tyre
-    expected["zs"] = expected["body_displacement"]
-    expected["zu"] = expected["body_displacement"] - expected["travel"]
-    expected["q"] = steady(np.ones_like(f))
-    for got, output in zip(results[index]["histories"], history["outputs"]):
-        want = expected[output["name"]]
-        assert np.allclose(got, want, rtol=0, atol=RTOL * np.abs(want).max()), output["name"]
+    assert history["from_rest"], "Chapter 1's panel shows the steady state, not from rest"
+    bump = suspension.BumpRoad(peak=0.05, length=1.0)
+    _, reference = from_rest_reference(car, bump, history["velocity"], history)
+    check_histories(results[index]["histories"], history, reference)
+    titles = root.evaluate(
+        "(root) => root.suspension.charts.map(c => c.root.querySelector('.u-title').textContent)"
+    )
+    assert "body displacement over the bump (from rest)" in titles, titles
 
 
 def check_process(root, design):
@@ -568,7 +572,7 @@ def check_process(root, design):
     close(road["wavenumbers"], wavenumbers)
     close(road["re"], phasors.real)
     close(road["im"], phasors.imag)
-    _, steady, histories, t = process_reference(spec, design)
+    _, steady, _, _ = process_reference(spec, design)
     shown = displayed_numbers(root)
     rms = next(view for view in spec["views"] if view["type"] == "rms")
     history = next(view for view in spec["views"] if view["type"] == "history")
@@ -577,10 +581,26 @@ def check_process(root, design):
         got, text = shown[f"steady-{o['name']}"]
         assert math.isclose(got, steady[o["name"]], rel_tol=RTOL), (o["name"], got)
         assert text == f"{steady[o['name']] * o['scale']:.{o['digits']}f}"
-    for o in outputs[:3]:
-        got, _ = shown[f"window-{o['name']}"]
-        after = t >= history["window"]
-        assert math.isclose(got, np.sqrt(np.mean(histories[o["name"]][after] ** 2)), rel_tol=RTOL)
+    # the histories and the window row from rest, as the text says: simulate(method="exact")
+    assert history["from_rest"], "Chapter 5's panel shows the steady state, not from rest"
+    parameters = {name: design[name] for name in spec["vehicle"]["parameters"]}
+    variant = CAR.replace(**parameters, Iy=0.81 * parameters["ms"])
+    road = suspension.RandomRoad(
+        length=100.0, roughness=design["roughness"], velocity=design["speed"], seed=2017
+    )
+    result, reference = from_rest_reference(variant, road, None, history)
+    check_histories(
+        view_results(root)[spec["views"].index(history)]["histories"], history, reference
+    )
+    window = result.rms(start=history["window"])
+    for o in outputs:
+        got, text = shown[f"window-{o['name']}"]
+        assert math.isclose(got, window[o["name"]], rel_tol=RTOL), (o["name"], got)
+        assert text == f"{window[o['name']] * o['scale']:.{o['digits']}f}"
+    label = rms["rows"][1]["label"]
+    _, dt, count = history["time"]
+    assert label == f"last {(count - 1) * dt - history['window']:g} s from rest"
+    assert label in root.locator(".suspension-table").first.inner_text()
     verdict = root.locator(".suspension-comfort").inner_text()
     assert verdict == " / ".join(comfort.comfort_class(steady["body_acceleration_wk"]))
     # the default car's row: its parameters, the panel's road and speed

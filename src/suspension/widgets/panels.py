@@ -382,6 +382,8 @@ def process_panel(
 
         history = next(view for view in spec["views"] if view["type"] == "history")
         history["from_rest"] = {"sections": {"wk": wk_sos(dt).tolist()}}
+        # t = 0, dt, ..., duration, the samples of simulate(..., duration, dt)
+        history["time"][2] = int(round(duration / dt)) + 1
         table = next(view for view in spec["views"] if "rows" in view)
         table["rows"][1]["label"] = f"last {duration - run_in:g} s from rest"
     return Panel(car, spec)
