@@ -30,6 +30,12 @@ MATH_DONE = (
 
 
 WIDGET_STATE = "application/vnd.jupyter.widget-state+json"
+WIDGET_VIEW = re.compile(
+    r'<script type="application/vnd\.jupyter\.widget-view\+json">(.*?)</script>', re.S
+)
+STATE = re.compile(
+    r'<script type="application/vnd\.jupyter\.widget-state\+json">(.*?)</script>', re.S
+)
 REDIRECT = re.compile(r'<meta http-equiv="Refresh" content="0; url=([^"]+)"', re.I)
 
 
@@ -46,6 +52,23 @@ def book_pages(html: Path) -> tuple[list[Path], list[tuple[Path, str]]]:
         else:
             pages.append(path)
     return pages, redirects
+
+
+def shown_panels(page_html: str) -> tuple[int, int]:
+    """How many chapter panels and run panels a built page shows: its widget views of the
+    models that carry a ``design`` (suspension.widgets.Panel) or ``settings`` (RunPanel)."""
+    state = STATE.search(page_html)
+    if state is None:
+        return 0, 0
+    models = json.loads(state.group(1))["state"]
+    panels = runs = 0
+    for view in WIDGET_VIEW.findall(page_html):
+        model = models.get(json.loads(view)["model_id"], {}).get("state", {})
+        if "spec" in model and "design" in model:
+            panels += 1
+        elif "spec" in model and "settings" in model:
+            runs += 1
+    return panels, runs
 
 
 def serious_violations(result: dict) -> list[str]:
@@ -113,6 +136,7 @@ def test_every_page_passes_the_axe_audit(book_html):
         assert (path.parent / target).exists(), f"{path.name} redirects to a missing {target}"
     found: dict[str, list[str]] = {}
     audited = 0
+    run_panels: dict[str, int] = {}
     with sync_playwright() as playwright:
         browser = playwright.chromium.launch(executable_path=executable, args=ARGS)
         context = browser.new_context(offline=True)
@@ -120,12 +144,26 @@ def test_every_page_passes_the_axe_audit(book_html):
         for path in pages:
             page.goto(path.as_uri(), wait_until="load")
             page.evaluate(MATH_DONE)
-            if WIDGET_STATE in path.read_text(encoding="utf-8"):  # audit the rendered controls
+            text = path.read_text(encoding="utf-8")
+            if WIDGET_STATE in text:  # audit the rendered controls
                 page.wait_for_selector(  # attached: on a slide show, most slides are hidden
                     ".widget-hslider, .widget-dropdown, .suspension-panel, .suspension-run-panel",
                     state="attached",
                     timeout=30_000,
                 )
+                # every panel of the page rendered, the run panels with their charts
+                panels, runs = shown_panels(text)
+                page.wait_for_function(
+                    """([panels, runs]) =>
+                        document.querySelectorAll('.suspension-panel').length >= panels
+                        && document.querySelectorAll('.suspension-run-panel').length >= runs
+                        && Array.from(document.querySelectorAll('.suspension-run-panel'))
+                            .every(p => p.querySelector('.uplot'))""",
+                    arg=[panels, runs],
+                    timeout=30_000,
+                )
+                if runs:
+                    run_panels[str(path.relative_to(html))] = runs
                 page.wait_for_timeout(300)
             page.add_script_tag(path=str(AXE))
             result = page.evaluate(
@@ -137,6 +175,11 @@ def test_every_page_passes_the_axe_audit(book_html):
                 found[str(path.relative_to(html))] = lines
         browser.close()
     assert audited == len(pages)
+    # the run panels of Chapters 4, 6 and 7 are among the audited
+    chapters = {name for name in run_panels if name.startswith("book/")}
+    assert {"book/04_runge_kutta.html", "book/06_nsga2.html", "book/07_optimizing.html"} <= (
+        chapters
+    ), run_panels
     report = "\n".join(f"{name}:\n  " + "\n  ".join(lines) for name, lines in found.items())
     assert not found, f"serious or critical accessibility violations:\n{report}"
 

@@ -1,13 +1,18 @@
 """Panels a student can read on any screen and in any theme, in headless Chromium, offline.
 
-Every chapter of the built book, opened from file:// with the browser's default flags:
+Every chapter of the built book, opened from file:// with the browser's default flags, and
+both kinds of panel: the chapter panels (``.suspension-panel``, suspension.widgets.panels) and
+the run panels of Chapters 4, 6 and 7 (``.suspension-run-panel``, widgets.run_panels):
 
 - at 375 px and at 1920 px, and after resizing from one to the other (and down to 320 px), the
-  page never scrolls sideways (``document.documentElement.scrollWidth`` within the viewport)
-  and every chart fits its panel and follows its width;
-- in the light and the dark theme (the reader's colour scheme), every panel's background and
-  3-D canvas follow the theme, axe-core finds no colour-contrast violation on the page, and
-  the console stays free of errors (the theme's "invalid theme mode" among them).
+  page never scrolls sideways (``document.documentElement.scrollWidth`` within the viewport),
+  no panel scrolls sideways inside (its ``scrollWidth`` within its ``clientWidth``) and every
+  chart fits its panel and follows its width (the column's: a run panel's charts too);
+- in the light and the dark theme (the reader's colour scheme, and the book's theme button),
+  every panel's background and 3-D canvas follow the theme, text and chart axes keep at least
+  4.5:1 against the panel, axe-core finds no colour-contrast violation on the page, and the
+  console stays free of errors (the theme's "invalid theme mode" among them); the run panels
+  so also at 375 px and after a run.
 """
 
 from __future__ import annotations
@@ -46,6 +51,18 @@ def has_panels(chapter: str) -> bool:
     return re.search(r"(?<!run_)panels\.", text) is not None
 
 
+def has_run_panels(chapter: str) -> bool:
+    """True for a chapter with a run panel (suspension.widgets.run_panels)."""
+    return "run_panels." in (ROOT / "book" / f"{chapter}.ipynb").read_text(encoding="utf-8")
+
+
+RUN_CHAPTERS = [chapter for chapter in CHAPTERS if has_run_panels(chapter)]
+
+
+def test_the_run_panels_are_where_the_book_says():
+    assert RUN_CHAPTERS == ["04_runge_kutta", "06_nsga2", "07_optimizing"]
+
+
 def open_chapter(browser, html, chapter, width, scheme="light"):
     context = browser.new_context(
         offline=True, viewport={"width": width, "height": 900}, color_scheme=scheme
@@ -56,18 +73,25 @@ def open_chapter(browser, html, chapter, width, scheme="light"):
     page.evaluate(MATH_DONE)
     if has_panels(chapter):
         page.wait_for_selector(".suspension-panel", timeout=30_000)
+    if has_run_panels(chapter):
+        page.wait_for_selector(".suspension-run-panel .uplot", timeout=30_000)
     page.evaluate(SETTLED)
     return context, page, errors
 
 
 def layout(page) -> dict:
-    """The page's and the panels' widths (CSS pixels)."""
+    """The page's and the panels' widths (CSS pixels): ``panels`` the chapter panels, then the
+    run panels (``run`` true)."""
     return page.evaluate("""() => ({
         viewport: document.documentElement.clientWidth,
         scroll: document.documentElement.scrollWidth,
-        panels: Array.from(document.querySelectorAll('.suspension-panel')).map(p => ({
+        panels: Array.from(document.querySelectorAll('.suspension-panel, .suspension-run-panel'))
+            .map(p => ({
+            run: p.classList.contains('suspension-run-panel'),
             width: p.getBoundingClientRect().width,
             right: p.getBoundingClientRect().right,
+            scrollWidth: p.scrollWidth,
+            clientWidth: p.clientWidth,
             views: p.querySelector('.suspension-views').getBoundingClientRect().width,
             charts: p.suspension.charts.map(c => c.root.getBoundingClientRect().width),
             canvases: Array.from(p.querySelectorAll('canvas, svg.suspension-schematic')).map(
@@ -79,8 +103,11 @@ def layout(page) -> dict:
 def check_fits(page, chapter, width):
     shape = layout(page)
     assert shape["scroll"] <= width, f"{chapter} at {width} px scrolls to {shape['scroll']} px"
+    runs = [panel for panel in shape["panels"] if panel["run"]]
+    assert bool(runs) == has_run_panels(chapter), chapter
     for k, panel in enumerate(shape["panels"]):
         assert panel["right"] <= width + 0.5, (chapter, width, k, panel)
+        assert panel["scrollWidth"] <= panel["clientWidth"], (chapter, width, k, "scrolls")
         for chart in panel["charts"]:
             assert chart <= panel["views"] + 0.5, (chapter, width, k, "chart wider than panel")
             assert chart >= panel["views"] - 2, (chapter, width, k, "chart not the panel's width")
@@ -119,6 +146,17 @@ def luminance(css_colour: str) -> float:
         for c in values
     ]
     return 0.2126 * linear[0] + 0.7152 * linear[1] + 0.0722 * linear[2]
+
+
+def contrast(first: str, second: str) -> float:
+    """The WCAG contrast ratio of two rgb()/rgba() colours (from 1 to 21)."""
+    light, dark = sorted((luminance(first), luminance(second)), reverse=True)
+    return (light + 0.05) / (dark + 0.05)
+
+
+def test_contrast_is_wcags():
+    assert contrast("rgb(0, 0, 0)", "rgb(255, 255, 255)") == pytest.approx(21.0)
+    assert contrast("rgb(118, 118, 118)", "rgb(255, 255, 255)") == pytest.approx(4.54, abs=0.01)
 
 
 @pytest.mark.parametrize("scheme", ["light", "dark"])
@@ -183,3 +221,104 @@ def test_the_theme_button_switches_the_panels_too(book_html, browser):
     assert sum(dark[2]) < sum(light[2]), "the 3-D canvas stayed light"
     context.close()
     assert not errors, errors
+
+
+# what a run panel shows in colour, resolved to rgb() by the browser: its background, its text,
+# its charts' titles and the ink of every chart axis (labels, ticks: uPlot draws them on canvas)
+RUN_PANEL_COLOURS = """() => {
+    const rgb = (colour) => {
+        const probe = document.createElement('span');
+        probe.style.color = colour;
+        document.body.appendChild(probe);
+        const value = getComputedStyle(probe).color;
+        probe.remove();
+        return value;
+    };
+    return Array.from(document.querySelectorAll('.suspension-run-panel')).map(p => ({
+        background: getComputedStyle(p).backgroundColor,
+        text: Array.from(p.querySelectorAll('.suspension-title, .suspension-note, '
+            + '.suspension-readout, .suspension-control label, .u-title, .u-legend'))
+            .filter(e => e.getClientRects().length).map(e => getComputedStyle(e).color),
+        axes: p.suspension.charts.flatMap(c => c.axes.map((a, i) => rgb(a.stroke(c, i)))),
+        ink: getComputedStyle(p).color,
+    }));
+}"""
+
+
+def to_dark_by_the_button(page):
+    """The book's theme button (in the header; on a phone folded away, so clicked by script)
+    until the page is dark."""
+    for _ in range(3):
+        if page.evaluate("document.documentElement.dataset.theme") == "dark":
+            break
+        page.evaluate("() => document.querySelector('.theme-switch-button').click()")
+    assert page.evaluate("document.documentElement.dataset.theme") == "dark"
+    page.evaluate(SETTLED)
+
+
+def short_run(root):
+    """A run of the fewest generations the panel offers (Chapters 6 and 7), to its end."""
+    slider = root.locator("input[name=generations]")
+    slider.focus()
+    slider.press("Home")
+    runs = int(root.get_attribute("data-runs") or 0)
+    root.locator("button", has_text="Run").click()
+    root.page.wait_for_function(
+        "([root, runs]) => root.dataset.runs === String(runs + 1)",
+        arg=[root.element_handle(), runs],
+        timeout=120_000,
+    )
+    root.page.evaluate(SETTLED)
+
+
+@pytest.mark.parametrize("mode", ["light", "dark", "button"])
+@pytest.mark.parametrize("width", [375, 1920])
+@pytest.mark.parametrize("chapter", RUN_CHAPTERS)
+def test_run_panels_reflow_and_follow_the_theme(book_html, browser, chapter, width, mode):
+    """The run panels of Chapters 4, 6 and 7 on a phone and on a wide screen, in the light
+    theme, the reader's dark colour scheme and the dark theme chosen with the book's button:
+    their charts as wide as the column (no sideways scrolling, in the panel or the page),
+    before and after a run; background, text and chart axes in the theme's colours with at
+    least 4.5:1 contrast; no axe-core colour-contrast violation inside them."""
+    if not AXE.exists():
+        pytest.fail("node_modules/axe-core is missing: run `make assets` (make test does it)")
+    scheme = "dark" if mode == "dark" else "light"
+    context, page, errors = open_chapter(browser, book_html, chapter, width, scheme)
+    if mode == "button":
+        to_dark_by_the_button(page)
+    dark = mode != "light"
+    assert page.evaluate("document.documentElement.dataset.theme") == ("dark" if dark else "light")
+    check_fits(page, chapter, width)
+    roots = page.locator(".suspension-run-panel")
+    for k in range(roots.count()):
+        if roots.nth(k).locator("input[name=generations]").count():
+            short_run(roots.nth(k))
+    shape = check_fits(page, chapter, width)
+    for panel in shape["panels"]:
+        if panel["run"] and width == 1920:  # the column, not a phone's width or a fixed one
+            assert panel["views"] > 600, (chapter, panel)
+    panels = page.evaluate(RUN_PANEL_COLOURS)
+    assert panels, chapter
+    for k, panel in enumerate(panels):
+        background = panel["background"]
+        if dark:
+            assert luminance(background) < 0.05, (chapter, k, background)
+        else:
+            assert luminance(background) > 0.9, (chapter, k, background)
+        assert panel["axes"] and panel["text"], (chapter, k, panel)
+        for colour in [panel["ink"], *panel["text"], *panel["axes"]]:
+            assert contrast(colour, background) >= 4.5, (chapter, k, mode, colour, background)
+        assert set(panel["axes"]) == {panel["ink"]}, "the chart axes do not follow the theme"
+    page.add_script_tag(path=str(AXE))
+    result = page.evaluate(
+        "async () => await axe.run('.suspension-run-panel', "
+        "{runOnly: ['color-contrast'], preload: false})"
+    )
+    context.close()
+    bad = [
+        f"{' '.join(map(str, node['target']))}: {node['any'][0]['message'][:160]}"
+        for violation in result["violations"]
+        for node in violation["nodes"]
+    ]
+    assert not bad, f"{chapter} ({mode}, {width} px): contrast violations\n" + "\n".join(bad)
+    assert not errors, f"{chapter} ({mode}, {width} px): console errors {errors}"

@@ -294,9 +294,7 @@ function render({ model, el }) {
 
   // follow the container's width (window resize, rotation, sidebars) and the book's theme
   let lastWidth = context.width();
-  let pending = 0;
   const relayout = () => {
-    pending = 0;
     const width = context.width();
     const theme = readTheme(root);
     if (JSON.stringify(theme) !== JSON.stringify(context.theme)) {
@@ -310,18 +308,7 @@ function render({ model, el }) {
     resizers.forEach((fn) => fn(width));
     Object.values(timelines).forEach((t) => t.refresh());
   };
-  const schedule = () => {
-    if (!pending) pending = requestAnimationFrame(relayout);
-  };
-  const resizeObserver = new ResizeObserver(schedule);
-  resizeObserver.observe(views);
-  const themeObserver = new MutationObserver(schedule);
-  themeObserver.observe(document.documentElement, { attributes: true,
-    attributeFilter: ["data-theme", "data-mode"] });
-  if (document.body) {
-    themeObserver.observe(document.body, { attributes: true,
-      attributeFilter: ["data-jp-theme-light", "data-jp-theme-name"] });
-  }
+  const stopFollowing = followContainer(views, relayout);
   root.suspension.relayout = relayout; // for the tests
 
   const fromPython = () => {
@@ -334,8 +321,7 @@ function render({ model, el }) {
   model.on("change:design", fromPython);
   return () => {
     model.off("change:design", fromPython);
-    resizeObserver.disconnect();
-    themeObserver.disconnect();
+    stopFollowing();
     state.players.forEach((player) => player.pause());
   };
 }

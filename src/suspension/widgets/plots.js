@@ -29,6 +29,38 @@ function readTheme(element) {
   };
 }
 
+/**
+ * Follow a panel's container and the book's theme: `onChange` runs on the next animation frame
+ * after `observed` changes size (window resize, rotation, sidebars) or the theme changes
+ * (pydata-sphinx-theme's html[data-theme], JupyterLab's body[data-jp-theme-*]). Shared by the
+ * chapter panels (panel.js) and the run panels (js/run_panel.js). Returns a function that stops.
+ */
+function followContainer(observed, onChange) {
+  let pending = 0;
+  const run = () => {
+    pending = 0;
+    onChange();
+  };
+  const schedule = () => {
+    if (!pending) pending = requestAnimationFrame(run);
+  };
+  const resizeObserver = new ResizeObserver(schedule);
+  resizeObserver.observe(observed);
+  const themeObserver = new MutationObserver(schedule);
+  themeObserver.observe(document.documentElement, { attributes: true,
+    attributeFilter: ["data-theme", "data-mode"] });
+  if (document.body) {
+    themeObserver.observe(document.body, { attributes: true,
+      attributeFilter: ["data-jp-theme-light", "data-jp-theme-name"] });
+  }
+  return () => {
+    resizeObserver.disconnect();
+    themeObserver.disconnect();
+    if (pending) cancelAnimationFrame(pending);
+    pending = 0;
+  };
+}
+
 function format(value, digits) {
   if (!Number.isFinite(value)) return String(value);
   return value.toFixed(digits);

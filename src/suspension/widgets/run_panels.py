@@ -119,7 +119,8 @@ def worker_source() -> str:
 
 def _esm() -> str:
     """The run panels' ES module: uPlot, then the library (imported once from a blob, as a
-    module, and the same text the worker runs), then the drawing (run_panel.js)."""
+    module, and the same text the worker runs), the chapter panels' drawing (plots.js: the
+    theme and following the container's width, shared), then the drawing (run_panel.js)."""
     library, names = _library()
     worker = (_JS / "worker.js").read_text(encoding="utf-8")
     return (
@@ -131,12 +132,21 @@ def _esm() -> str:
         + '], { type: "text/javascript" }));\n'
         + f"const {{ {', '.join(names)} }} = await import(LIBRARY_URL);\n"
         + "URL.revokeObjectURL(LIBRARY_URL);\n"
+        + (_HERE / "plots.js").read_text(encoding="utf-8")
+        + "\n"
         + (_JS / "run_panel.js").read_text(encoding="utf-8")
     )
 
 
 def _css() -> str:
-    return _read_vendored(_UPLOT_CSS) + "\n" + (_JS / "run_panel.css").read_text(encoding="utf-8")
+    # the chapter panels' look and light/dark colours (panel.css), then the run panels' layout
+    return "\n".join(
+        [
+            _read_vendored(_UPLOT_CSS),
+            (_HERE / "panel.css").read_text(encoding="utf-8"),
+            (_JS / "run_panel.css").read_text(encoding="utf-8"),
+        ]
+    )
 
 
 class RunPanel(anywidget.AnyWidget):

@@ -1,7 +1,9 @@
 // The run panels' page side: controls, the Run and Stop buttons, the charts (uPlot), the
 // download of the results file. The numerics are the library above (pcg64, nsga2, evaluate, rk,
 // runs); a run goes to a Web Worker made from WORKER_SOURCE (a blob), or, where the page may not
-// make one, runs here one generation per frame.
+// make one, runs here one generation per frame. The theme (readTheme) and following the
+// container's width (followContainer) are the chapter panels' (plots.js, in this module too):
+// the charts are as wide as the panel's column and drawn in the book's light or dark colours.
 
 const RUN_COLOURS = ["#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b"];
 const RUN_FONT = '12px "DejaVu Sans", "Bitstream Vera Sans", Arial, sans-serif';
@@ -27,15 +29,15 @@ function runNumber(value, digits, key, scale = 1) {
   return span;
 }
 
-function runAxis(label, log = false, vertical = true) {
+function runAxis(label, log, vertical, theme) {
   return {
     space: vertical ? 26 : 60,
     label,
     font: RUN_FONT,
     labelFont: RUN_FONT,
-    stroke: "currentColor",
-    grid: { stroke: "rgba(128,128,128,0.25)", width: 1 },
-    ticks: { stroke: "currentColor", width: 1, size: 4 },
+    stroke: () => theme.ink,
+    grid: { stroke: () => theme.grid, width: 1 },
+    ticks: { stroke: () => theme.ink, width: 1, size: 4 },
     size: vertical ? 64 : 30,
     labelSize: 18,
     values: (u, splits) => splits.map((v) => {
@@ -50,8 +52,9 @@ function runAxis(label, log = false, vertical = true) {
   };
 }
 
-function panelWidth(el) {
-  return Math.max(320, Math.min(720, (el.clientWidth || 720) - 16));
+/** The width of the panel's charts: its views' column (as the chapter panels' context.width). */
+function viewsWidth(views, el) {
+  return Math.max(160, Math.floor(views.getBoundingClientRect().width || el.clientWidth || 720));
 }
 
 /** A control of spec.controls: a slider, a drop-down list or a box for a whole number. */
@@ -113,7 +116,7 @@ function runControl(control, value, onChange) {
 }
 
 /** A scatter chart whose points change: x sorted, the rest drawn by hooks. */
-function scatterChart(parent, { title, xlabel, ylabel, width, height, extra, onPick, logy }) {
+function scatterChart(parent, { title, xlabel, ylabel, width, height, extra, onPick, logy, theme }) {
   let points = { x: new Float64Array([0, 1]), y: new Float64Array([NaN, NaN]) };
   let selected = -1;
   const chart = new uPlot({
@@ -121,7 +124,7 @@ function scatterChart(parent, { title, xlabel, ylabel, width, height, extra, onP
     width,
     height,
     scales: { x: { time: false }, y: { distr: logy ? 3 : 1 } },
-    axes: [runAxis(xlabel, false, false), runAxis(ylabel, logy)],
+    axes: [runAxis(xlabel, false, false, theme), runAxis(ylabel, logy, true, theme)],
     legend: { show: false },
     cursor: { drag: { x: false, y: false }, points: { show: false } },
     series: [{}, { stroke: RUN_COLOURS[0], fill: RUN_COLOURS[0], paths: () => null,
@@ -178,13 +181,13 @@ function scatterChart(parent, { title, xlabel, ylabel, width, height, extra, onP
   };
 }
 
-function lineChart(parent, { title, xlabel, ylabel, width, height, series, logy }) {
+function lineChart(parent, { title, xlabel, ylabel, width, height, series, logy, theme }) {
   const chart = new uPlot({
     title,
     width,
     height,
     scales: { x: { time: false }, y: { distr: logy ? 3 : 1 } },
-    axes: [runAxis(xlabel, false, false), runAxis(ylabel, logy)],
+    axes: [runAxis(xlabel, false, false, theme), runAxis(ylabel, logy, true, theme)],
     legend: { show: series.length > 1, live: false },
     cursor: { drag: { x: false, y: false }, points: { show: false } },
     series: [{ label: xlabel }, ...series],
@@ -295,9 +298,10 @@ function renderRun(model, el, root, spec, controls, settingsOf) {
   root.append(progress, status);
   const command = suspension ? element("p", "suspension-note suspension-command") : null;
   if (command) root.appendChild(command);
-  const width = panelWidth(el);
   const views = element("div", "suspension-views");
   root.appendChild(views);
+  const width = viewsWidth(views, el);
+  const theme = state.theme;
   const objectives = suspension ? spec.objectives : null;
   // the front chart: body acceleration against front travel (or f2 against f1)
   let reference = null; // the default car's objectives on the run's road
@@ -308,10 +312,11 @@ function renderRun(model, el, root, spec, controls, settingsOf) {
     ylabel: suspension ? "RMS body acceleration (m/s²)" : "f2",
     width,
     height: 300,
+    theme,
     onPick: (i) => pick(i),
     extra: (u, ctx) => {
       if (suspension && reference) {
-        ctx.fillStyle = "#000";
+        ctx.fillStyle = theme.ink; // black on light, light on dark
         STAR_POINTS(ctx, u.valToPos(1000 * reference[1], "x", true),
           u.valToPos(reference[0], "y", true), 9 * devicePixelRatio);
       }
@@ -335,6 +340,7 @@ function renderRun(model, el, root, spec, controls, settingsOf) {
     ylabel: suspension ? "hypervolume (normalized)" : "hypervolume",
     width,
     height: 200,
+    theme,
     series: [{ label: "hypervolume", stroke: RUN_COLOURS[0], width: 1.5 },
       ...(suspension ? [] : [{ label: "true front", stroke: "#888", width: 1, dash: [5, 4] }])],
   });
@@ -583,9 +589,10 @@ function renderRun(model, el, root, spec, controls, settingsOf) {
 
 function renderIntegrator(model, el, root, spec, controls, settingsOf) {
   const state = root.suspension;
-  const width = panelWidth(el);
   const views = element("div", "suspension-views");
   root.appendChild(views);
+  const width = viewsWidth(views, el);
+  const theme = state.theme;
   const readout = element("p", "suspension-readout");
   readout.setAttribute("aria-live", "polite");
   views.appendChild(readout);
@@ -593,14 +600,14 @@ function renderIntegrator(model, el, root, spec, controls, settingsOf) {
   const grid = Float64Array.from({ length: count }, (_, k) => t0 + k * dt);
   const response = lineChart(views, {
     title: "the response: body displacement z_s", xlabel: "time (s)", ylabel: "mm", width,
-    height: 190,
+    height: 190, theme,
     series: [{ label: "exact", stroke: "#aaa", width: 3 },
       { label: "this method", stroke: RUN_COLOURS[0], width: 1.2 },
       { label: "front road q1", stroke: RUN_COLOURS[2], width: 1 }],
   });
   const steps = lineChart(views, {
     title: "step size against time", xlabel: "time (s)", ylabel: "h (ms)", width, height: 170,
-    logy: true,
+    logy: true, theme,
     series: [{ label: "accepted", stroke: RUN_COLOURS[0], width: 0, paths: () => null,
       points: { show: true, size: 4, fill: RUN_COLOURS[0] } },
     { label: "rejected", stroke: RUN_COLOURS[3], width: 0, paths: () => null,
@@ -608,7 +615,7 @@ function renderIntegrator(model, el, root, spec, controls, settingsOf) {
   });
   const errors = lineChart(views, {
     title: "error against the exact solution: |z_s - z_s,exact|", xlabel: "time (s)",
-    ylabel: "m", width, height: 170, logy: true,
+    ylabel: "m", width, height: 170, logy: true, theme,
     series: [{ label: "error", stroke: RUN_COLOURS[3], width: 1 }],
   });
   state.charts = [response, steps, errors];
@@ -734,6 +741,8 @@ function render({ model, el }) {
   root.setAttribute("aria-label", spec.title);
   root.suspension = { spec, timings: [] };
   el.appendChild(root);
+  const theme = readTheme(root); // read again once the panel is on the page (relayout)
+  root.suspension.theme = theme;
   root.appendChild(element("p", "suspension-title", spec.title));
   if (spec.note) root.appendChild(element("p", "suspension-note", spec.note));
   let settings = { ...model.get("settings") };
@@ -757,6 +766,23 @@ function render({ model, el }) {
   body = spec.kind === "rk"
     ? renderIntegrator(model, el, root, spec, controls, settingsOf)
     : renderRun(model, el, root, spec, controls, settingsOf);
+  // follow the column's width and the book's theme, as the chapter panels do
+  const views = root.querySelector(".suspension-views");
+  let lastWidth = viewsWidth(views, el);
+  const relayout = () => {
+    const charts = root.suspension.charts || [];
+    const next = readTheme(root);
+    if (JSON.stringify(next) !== JSON.stringify(theme)) {
+      Object.assign(theme, next);
+      for (const chart of charts) chart.redraw(false, true);
+    }
+    const width = viewsWidth(views, el);
+    if (width === lastWidth) return;
+    lastWidth = width;
+    for (const chart of charts) chart.setSize({ width, height: chart.height });
+  };
+  const stopFollowing = followContainer(views, relayout);
+  root.suspension.relayout = relayout; // for the tests
   const fromPython = () => {
     const incoming = model.get("settings");
     if (JSON.stringify(incoming) === JSON.stringify(settings)) return;
@@ -768,6 +794,7 @@ function render({ model, el }) {
   model.on("change:settings", fromPython);
   return () => {
     model.off("change:settings", fromPython);
+    stopFollowing();
     body.dispose();
   };
 }
