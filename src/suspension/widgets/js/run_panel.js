@@ -278,12 +278,12 @@ function renderRun(model, el, root, spec, controls, settingsOf) {
   const suspension = kind === "nsga2";
   const state = root.suspension;
   const buttons = element("div", "suspension-buttons");
-  const run = element("button", "suspension-run", "Run");
+  const run = element("button", "suspension-button suspension-run", "Run");
   run.type = "button";
-  const stop = element("button", "suspension-stop", "Stop");
+  const stop = element("button", "suspension-button suspension-stop", "Stop");
   stop.type = "button";
   stop.disabled = true;
-  const download = element("button", "suspension-download", "Download results.txt");
+  const download = element("button", "suspension-button suspension-download", "Download results.txt");
   download.type = "button";
   download.disabled = true;
   buttons.append(run, stop);
