@@ -554,7 +554,7 @@ def check_quarter_car(root, design):
     # the bump response from rest, as the text says: simulate(..., method="exact")
     index = next(i for i, view in enumerate(spec) if view["type"] == "history")
     history = spec[index]
-    assert history["from_rest"], "Chapter 1's panel shows the steady state, not from rest"
+    assert history.get("from_rest"), "Chapter 1's panel shows the steady state, not from rest"
     bump = suspension.BumpRoad(peak=0.05, length=1.0)
     _, reference = from_rest_reference(car, bump, history["velocity"], history)
     check_histories(results[index]["histories"], history, reference)
@@ -582,7 +582,7 @@ def check_process(root, design):
         assert math.isclose(got, steady[o["name"]], rel_tol=RTOL), (o["name"], got)
         assert text == f"{steady[o['name']] * o['scale']:.{o['digits']}f}"
     # the histories and the window row from rest, as the text says: simulate(method="exact")
-    assert history["from_rest"], "Chapter 5's panel shows the steady state, not from rest"
+    assert history.get("from_rest"), "Chapter 5's panel shows the steady state, not from rest"
     parameters = {name: design[name] for name in spec["vehicle"]["parameters"]}
     variant = CAR.replace(**parameters, Iy=0.81 * parameters["ms"])
     road = suspension.RandomRoad(
