@@ -73,9 +73,11 @@ book-nosolutions: $(STAMP) $(ASSETS) $(PANEL_STAMP)
 	@echo "Book (no solutions) written to: $(CURDIR)/_build/html/index.html"
 
 # Each notebook runs once: the strict build of tests/conftest.py (built_book) executes every
-# chapter and solution, and tests/test_notebooks_executed.py checks that run cell by cell.
+# chapter and solution, and tests/test_notebooks_executed.py checks that run cell by cell. The
+# build runs in the background; the test files are shared among one worker per CPU (pytest-xdist,
+# each file on one worker, so a file's browser or server is started once).
 test: $(STAMP) $(LAB) $(ASSETS) $(PANEL_STAMP)
-	PATH="$(CURDIR)/$(BIN):$$PATH" $(BIN)/python -m pytest tests
+	PATH="$(CURDIR)/$(BIN):$$PATH" $(BIN)/python -m pytest -n auto --dist loadfile tests
 
 # The notebooks again under nbval (a second, independent execution; not part of make test).
 test-notebooks: $(STAMP) $(ASSETS)

@@ -10,6 +10,7 @@ import signal
 import subprocess
 import sys
 import tempfile
+import time
 from pathlib import Path
 
 import pytest
@@ -19,7 +20,10 @@ ROOT = Path(__file__).resolve().parents[1]
 
 #: Fixtures that read the built book: a test needing one of them waits for the build.
 BOOK_FIXTURES = {"built_book", "book_html"}
-#: The strict build running in the background (started at collection), and where it writes.
+#: The folder the session's strict build writes (shared by pytest-xdist's workers through the
+#: environment, which the controller sets before it starts them).
+BOOK_FOLDER = "SUSPENSION_TEST_BOOK_FOLDER"
+#: The build started by this process, if any (with pytest-xdist, by one worker only).
 _BUILD: dict = {}
 
 
@@ -31,13 +35,29 @@ def _build_environment() -> dict:
     return dict(os.environ, PATH=f"{Path(sys.executable).parent}{os.pathsep}{os.environ['PATH']}")
 
 
+def _is_worker(config) -> bool:
+    return hasattr(config, "workerinput")
+
+
+def pytest_configure(config):
+    """The session's book folder, made by the controller (or the only process)."""
+    if not _is_worker(config) and BOOK_FOLDER not in os.environ:
+        os.environ[BOOK_FOLDER] = tempfile.mkdtemp(prefix="suspension-book-")
+        config._suspension_book_folder = os.environ[BOOK_FOLDER]
+
+
 def _start_build() -> None:
-    """Start the strict book build (-W -n --keep-going) in a temporary folder, in the
-    background: the tests that do not read the book run meanwhile. Its notebooks execute
-    first, in parallel, into the book's execution cache (tools/execute_notebooks.py)."""
-    output = Path(tempfile.mkdtemp(prefix="suspension-book-"))
-    log = {name: open(output / f"build.{name}", "w+") for name in ("stdout", "stderr")}  # noqa: SIM115
-    command = [
+    """Start the strict book build (-W -n --keep-going) in the session's book folder, in the
+    background, unless another process of the session has: the tests that do not read the book
+    run meanwhile. Its notebooks execute first, in parallel, into the book's execution cache
+    (tools/execute_notebooks.py), as `make book` does; then the chapters' slides are built from
+    its executed notebooks (tools/build_slides.py). The return code goes to ``returncode``."""
+    output = Path(os.environ[BOOK_FOLDER])
+    try:
+        os.close(os.open(output / "started", os.O_CREAT | os.O_EXCL | os.O_WRONLY))
+    except FileExistsError:
+        return  # another worker builds it
+    build = [
         str(Path(sys.executable).with_name("jupyter-book")),
         "build",
         str(ROOT),
@@ -47,18 +67,24 @@ def _start_build() -> None:
         "--path-output",
         str(output),
     ]
-    # as `make book` does: the notebooks executed in parallel into the cache, then the build
     execute = [sys.executable, str(ROOT / "tools" / "execute_notebooks.py"), str(ROOT)]
-    process = subprocess.Popen(
-        ["sh", "-c", f"{shlex.join(execute)} && exec {shlex.join(command)}"],
-        stdout=log["stdout"],
-        stderr=log["stderr"],
-        text=True,
-        env=_build_environment(),
-        cwd=ROOT,
-        start_new_session=True,  # stopped as a group (with its kernels) if the session ends early
+    slides = [sys.executable, str(ROOT / "tools" / "build_slides.py"), str(output / "_build")]
+    part = shlex.quote(str(output / "returncode.part"))
+    script = (
+        f"{shlex.join(execute)} && {shlex.join(build)}; code=$?; "
+        f'if [ "$code" = 0 ]; then {shlex.join(slides)}; code=$?; fi; '
+        f'echo "$code" > {part} && mv {part} {shlex.quote(str(output / "returncode"))}'
     )
-    _BUILD.update(process=process, output=output, log=log, command=command)
+    with open(output / "build.stdout", "w") as stdout, open(output / "build.stderr", "w") as err:
+        process = subprocess.Popen(
+            ["sh", "-c", script],
+            stdout=stdout,
+            stderr=err,
+            env=_build_environment(),
+            cwd=ROOT,
+            start_new_session=True,  # stopped as a group (with its kernels) if the session ends
+        )
+    _BUILD.update(process=process, command=build)
 
 
 def pytest_collection_modifyitems(session, config, items):
@@ -79,27 +105,26 @@ def pytest_collection_modifyitems(session, config, items):
 
 
 def pytest_unconfigure(config):
-    """Stop a build still running (an interrupted session) and remove its folder."""
+    """Stop a build still running (an interrupted session); the controller removes the
+    session's book folder."""
     process = _BUILD.get("process")
-    if process is None:
-        return
-    if process.poll() is None:
+    if process is not None and process.poll() is None:
         with contextlib.suppress(ProcessLookupError):
             os.killpg(process.pid, signal.SIGKILL)
         process.wait()
-    for handle in _BUILD["log"].values():
-        handle.close()
-    shutil.rmtree(_BUILD["output"], ignore_errors=True)
+    folder = getattr(config, "_suspension_book_folder", None)
+    if folder:
+        shutil.rmtree(folder, ignore_errors=True)
+        os.environ.pop(BOOK_FOLDER, None)
 
 
 @pytest.fixture(scope="session")
 def built_book():
-    """The whole book built strictly (-W -n --keep-going) into a temporary folder (started in
-    the background at collection), then the chapters' slides from its executed notebooks
-    (tools/build_slides.py, as `make book` does).
+    """The whole book built strictly (-W -n --keep-going) into the session's folder (started
+    in the background at collection, see :func:`_start_build`), with the chapters' slides.
 
-    Returns the ``CompletedProcess`` of the book build (the slide build's output appended to
-    its stdout, a failure of it to its stderr and return code) and the path of the HTML folder.
+    Returns a ``CompletedProcess`` of the build (the slide build's output appended to its
+    stdout and stderr, its failure in the return code) and the path of the HTML folder.
     """
     reuse = os.environ.get("SUSPENSION_BUILT_BOOK")  # a folder a build wrote, to debug tests
     if reuse:
@@ -108,33 +133,25 @@ def built_book():
     for needed in ("require.js", "slides/reveal.js/dist/reveal.js"):
         if not (ROOT / "book" / "vendor" / needed).exists():
             pytest.fail("book/vendor is incomplete: run `make assets` (make test does it)")
-    if "process" not in _BUILD:
+    output = Path(os.environ[BOOK_FOLDER])
+    if not (output / "started").exists():
         _start_build()
-    process, output = _BUILD["process"], _BUILD["output"]
-    try:
-        returncode = process.wait(timeout=1800)
-    except subprocess.TimeoutExpired:
-        os.killpg(process.pid, signal.SIGKILL)
-        raise
-    stdout, stderr = (_BUILD["log"][name] for name in ("stdout", "stderr"))
-    stdout.seek(0)
-    stderr.seek(0)
-    build = subprocess.CompletedProcess(_BUILD["command"], returncode, stdout.read(), stderr.read())
-    if build.returncode == 0:
-        slides = subprocess.run(
-            [sys.executable, str(ROOT / "tools" / "build_slides.py"), str(output / "_build")],
-            capture_output=True,
-            text=True,
-            env=_build_environment(),
-            cwd=ROOT,
-            timeout=600,
-        )
-        build = subprocess.CompletedProcess(
-            build.args,
-            slides.returncode,
-            build.stdout + slides.stdout,
-            build.stderr + slides.stderr,
-        )
+    deadline = time.monotonic() + 1800
+    while not (output / "returncode").exists():
+        process = _BUILD.get("process")
+        if process is not None and process.poll() is not None:
+            time.sleep(1.0)  # the script writes the return code as its last step
+            if not (output / "returncode").exists():
+                pytest.fail(f"the book build stopped without a return code ({process.returncode})")
+        if time.monotonic() > deadline:
+            pytest.fail("the book build took longer than 30 minutes")
+        time.sleep(0.5)
+    build = subprocess.CompletedProcess(
+        _BUILD.get("command", ["jupyter-book", "build"]),
+        int((output / "returncode").read_text()),
+        (output / "build.stdout").read_text(),
+        (output / "build.stderr").read_text(),
+    )
     return build, output / "_build" / "html"
 
 
