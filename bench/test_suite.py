@@ -5,7 +5,8 @@ Measured side by side in one run, on the same machine:
 (a) every notebook of ``book/`` and ``solutions/`` executed once, one after another, by
     nbclient (a fresh kernel each, no checks): the least any test of the notebooks must cost;
 (b) the README's test command, ``make test`` (with ``CI=true``, as ``.ci/run`` runs it), which
-    executes each notebook once (the strict build) and runs every other test.
+    executes each notebook once (the strict build, from an empty execution cache) and runs
+    every other test.
 
 It prints both wall times, their ratio (target: at most 2.5) and the ten slowest tests of (b)
 (pytest's ``--durations``). (b) takes several minutes; ``--plain-only`` times (a) alone.
@@ -20,6 +21,7 @@ from __future__ import annotations
 import argparse
 import os
 import re
+import shutil
 import subprocess
 import sys
 import time
@@ -51,8 +53,12 @@ def plain_execution() -> tuple[float, dict[str, float]]:
 
 
 def make_test() -> tuple[float, str]:
-    """Seconds of ``CI=true make test`` and its output (pytest's durations included)."""
+    """Seconds of ``CI=true make test`` and its output (pytest's durations included).
+
+    The book's execution cache (``_build/.jupyter_cache``, rebuilt by any build) is emptied
+    first, so that the strict build executes every notebook, as on a fresh clone."""
     environment = dict(os.environ, CI="true", PYTEST_ADDOPTS="--durations=10")
+    shutil.rmtree(ROOT / "_build" / ".jupyter_cache", ignore_errors=True)
     start = time.perf_counter()
     process = subprocess.run(
         ["make", "test"], cwd=ROOT, env=environment, capture_output=True, text=True
