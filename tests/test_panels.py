@@ -23,6 +23,8 @@ from conftest import CHROMIUM_ARGS, browser_or_skip, console_errors, notebook_in
 import suspension
 from suspension import comfort
 from suspension.objectives import WK_WEIGHTING
+from suspension.full_car import FullCar
+from suspension.road import TwoTrackRandomRoad
 from suspension.widgets import Panel, control, panels
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -44,6 +46,7 @@ EXPORTS = (
     "modeShapes",
     "modeNames",
     "modeDamping",
+    "spectralRms",
 )
 
 
@@ -370,6 +373,128 @@ def test_process_panel_matches_rms_response_and_steady_state(module_page, change
         after = t >= 1.0
         close(result["window"][r], np.sqrt(np.mean(histories[name][after] ** 2)))
     assert tuple(result["comfort"]) == comfort.comfort_class(steady["body_acceleration_wk"])
+
+
+FULL_CAR = FullCar()
+FULL_CAR_CASES = [
+    ({}, "isotropic"),
+    ({"k3": 20_000.0, "c2": 2_000.0}, "independent"),
+    ({"k4": 5_000.0, "c1": 100.0}, "isotropic"),
+    ({}, "identical"),
+]
+
+
+def full_car_road(coherence="isotropic"):
+    return TwoTrackRandomRoad(
+        length=100.0, roughness="C", seed=2017, velocity=20.0, coherence=coherence
+    )
+
+
+def full_car_spec():
+    return panels.full_car_panel(FULL_CAR, full_car_road()).spec
+
+
+def full_car_reference(spec, design):
+    """The package's RMS of the panel's outputs, and the steady-state histories synthesized
+    here from the package's per-input frequency response and each track's harmonics."""
+    parameters = {name: design[name] for name in spec["vehicle"]["parameters"]}
+    variant = FULL_CAR.replace(**parameters)
+    road = full_car_road(design["coherence"])
+    rms = next(view for view in spec["views"] if view["type"] == "rms")
+    history = next(view for view in spec["views"] if view["type"] == "history")
+    names = [o["name"] for o in rms["outputs"]]
+    steady = suspension.rms_response(variant, road, 20.0, outputs=names)
+    wavenumbers, left = road.track(0).complex_amplitudes()
+    _, right = road.track(1).complex_amplitudes()
+    f = wavenumbers * 20.0
+    H = variant.frequency_response_matrix(f)  # (F, p, m) per input alone
+    delays = np.array(variant.input_offsets) / 20.0
+    tracks = np.array([left, right])[list(FULL_CAR.input_tracks)]  # (m, F)
+    Q = tracks * np.exp(-2j * np.pi * f[None, :] * delays[:, None])
+    t0, dt, count = history["time"]
+    t = t0 + dt * np.arange(count)
+    histories = {}
+    for o in history["outputs"]:
+        Y = np.einsum("fm,mf->f", H[:, FULL_CAR.outputs.index(o["name"]), :], Q)
+        histories[o["name"]] = (Y * np.exp(2j * np.pi * f * t[:, None])).real.sum(axis=1)
+    return steady, histories
+
+
+@pytest.mark.parametrize(("changes", "coherence"), FULL_CAR_CASES)
+def test_full_car_panel_matches_rms_response_on_two_tracks(module_page, changes, coherence):
+    """Parseval over two partially coherent tracks in the browser, from the exported
+    description only (input positions, the tracks' harmonics and spectral matrix), against
+    the package's rms_response to 1e-9; the histories against a synthesis from first
+    principles; roll nil on identical tracks."""
+    spec = full_car_spec()
+    design = {c["name"]: c["value"] for c in spec["controls"]} | changes
+    design["coherence"] = coherence
+    result = run(
+        module_page,
+        """
+        const r = P.computePanel(spec, design);
+        const h = spec.views.findIndex(v => v.type === 'history');
+        const rms = spec.views.findIndex(v => v.type === 'rms');
+        return {h: r.views[h].histories.map(a => Array.from(a)), steady: r.views[rms].steady,
+                modes: r.views[0].frequencies};
+    """,
+        spec,
+        design,
+    )
+    steady, histories = full_car_reference(spec, design)
+    rms = next(view for view in spec["views"] if view["type"] == "rms")
+    names = [o["name"] for o in rms["outputs"]]
+    if coherence == "identical":
+        assert steady["roll_acceleration"] == 0.0
+        roll = result["steady"][names.index("roll_acceleration")]
+        assert roll <= 1e-12 * result["steady"][names.index("pitch_acceleration")], roll
+        others = [n for n in names if n != "roll_acceleration"]
+        close([result["steady"][names.index(n)] for n in others], [steady[n] for n in others])
+    else:
+        assert steady["roll_acceleration"] > 0.0
+        close(result["steady"], [steady[name] for name in names])
+    history = next(view for view in spec["views"] if view["type"] == "history")
+    for got, o in zip(result["h"], history["outputs"]):
+        want = histories[o["name"]]
+        if coherence == "identical" and o["name"] == "roll":  # rounding only: 1e-17 rad
+            assert np.abs(got).max() < 1e-12 and np.abs(want).max() < 1e-12
+            continue
+        assert np.allclose(got, want, rtol=0, atol=RTOL * np.abs(want).max()), o["name"]
+    variant = FULL_CAR.replace(**{name: design[name] for name in spec["vehicle"]["parameters"]})
+    close(result["modes"], variant.natural_frequencies())
+
+
+def test_spectral_rms_reads_the_expected_spectra(module_page):
+    """The same generic Parseval with the road model's mean spectra (gamma A^2 / 2 between the
+    tracks) gives the mean square sum A^2 / 2 (|H_L|^2 + |H_R|^2 + 2 gamma Re(H_L conj H_R)),
+    computed here from the package's per-input responses and scipy's Bessel function."""
+    import scipy.special
+
+    from suspension.widgets import road_data
+
+    road = full_car_road()
+    data = road_data(road, spectra="expected")
+    n = np.array(data["wavenumbers"])
+    x = 2 * np.pi * n * road.track_width
+    gamma = x * scipy.special.k1(x)
+    close(data["coherence"], gamma)
+    f = n * 20.0
+    H = FULL_CAR.frequency_response_matrix(f)
+    delays = np.array(FULL_CAR.input_offsets) / 20.0
+    phasors = np.exp(-2j * np.pi * f[:, None] * delays[None, :])  # (F, m)
+    rows = [FULL_CAR.outputs.index(name) for name in ("roll", "travel_front_left")]
+    parts = []
+    for track in (0, 1):
+        mask = np.array(FULL_CAR.input_tracks) == track
+        parts.append((H[:, rows, :] * (phasors * mask)[:, None, :]).sum(axis=2).T)  # (R, F)
+    A2 = np.array(data["re"]) ** 2 + np.array(data["im"]) ** 2
+    HL, HR = parts
+    expected = np.sqrt(
+        (A2 / 2 * (abs(HL) ** 2 + abs(HR) ** 2 + 2 * gamma * (HL * HR.conj()).real)).sum(axis=1)
+    )
+    responses = [{"re": P.real.tolist(), "im": P.imag.tolist()} for P in parts]
+    got = run(module_page, "return P.spectralRms(spec, design);", responses, data["spectra"])
+    close(got, expected)
 
 
 def test_weighting_sections_match_wk_transfer(module_page):

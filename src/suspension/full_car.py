@@ -39,6 +39,8 @@ import numpy as np
 from suspension.vehicle import LinearModel, Parameter
 
 RATE_MAX = 1e15  # N/m, N s/m: beyond it the responses overflow
+SPRING = (4_000.0, 30_000.0, 500.0)  # N/m: a panel's span of a corner spring (half an axle's)
+DAMPER = (50.0, 3_000.0, 50.0)  # N s/m: and of a corner damper
 
 FULL_CAR_OUTPUTS = (
     "body_displacement",
@@ -134,10 +136,14 @@ class FullCar(LinearModel):
         Parameter("tw", "m", "track width (left to right wheel)", 0.01, 20.0),
         Parameter("k1", "N/m", "each front tyre's stiffness", 10.0, 1e9),
         Parameter("k2", "N/m", "each rear tyre's stiffness", 10.0, 1e9),
-        Parameter("k3", "N/m", "each front corner's spring", 1e-3, RATE_MAX),
-        Parameter("k4", "N/m", "each rear corner's spring", 1e-3, RATE_MAX),
-        Parameter("c1", "N s/m", "each front corner's damper", 0.0, RATE_MAX, "non_negative"),
-        Parameter("c2", "N s/m", "each rear corner's damper", 0.0, RATE_MAX, "non_negative"),
+        Parameter("k3", "N/m", "each front corner's spring", 1e-3, RATE_MAX, slider=SPRING),
+        Parameter("k4", "N/m", "each rear corner's spring", 1e-3, RATE_MAX, slider=SPRING),
+        Parameter(
+            "c1", "N s/m", "each front corner's damper", 0.0, RATE_MAX, "non_negative", DAMPER
+        ),
+        Parameter(
+            "c2", "N s/m", "each rear corner's damper", 0.0, RATE_MAX, "non_negative", DAMPER
+        ),
     )
     coordinates = ("zs", "theta", "phi", "z1l", "z1r", "z2l", "z2r")
     """Bounce (m), pitch and roll (rad), the front-left, front-right, rear-left, rear-right

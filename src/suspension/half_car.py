@@ -63,19 +63,22 @@ DESIGN_PARAMETERS = ("k3", "k4", "c1", "c2")
 #: Largest spring or damper rate a user may give, N/m or N s/m: beyond it the responses overflow.
 RATE_MAX = 1e15
 
+SPRING_SLIDER = (8_000.0, 60_000.0, 1_000.0)  # N/m: a panel's span of an axle spring
+DAMPER_SLIDER = (100.0, 6_000.0, 100.0)  # N s/m: and of an axle damper
+
 HALF_CAR_PARAMETERS = (
-    Parameter("ms", "kg", "body mass", 1.0, 1e5),
+    Parameter("ms", "kg", "body mass", 1.0, 1e5, slider=(400.0, 2_500.0, 10.0)),
     Parameter("Iy", "kg m^2", "body pitch inertia (the paper's Ix)", 0.1, 1e7),
-    Parameter("m1", "kg", "front wheel mass", 0.1, 1e4),
-    Parameter("m2", "kg", "rear wheel mass", 0.1, 1e4),
+    Parameter("m1", "kg", "front wheel mass", 0.1, 1e4, slider=(15.0, 120.0, 0.1), digits=1),
+    Parameter("m2", "kg", "rear wheel mass", 0.1, 1e4, slider=(15.0, 120.0, 0.1), digits=1),
     Parameter("a", "m", "CG to front axle", 0.01, 20.0),
     Parameter("b", "m", "CG to rear axle", 0.01, 20.0),
-    Parameter("k1", "N/m", "front tyre stiffness", 10.0, 1e9),
-    Parameter("k2", "N/m", "rear tyre stiffness", 10.0, 1e9),
-    Parameter("k3", "N/m", "front spring", 1e-3, RATE_MAX),
-    Parameter("k4", "N/m", "rear spring", 1e-3, RATE_MAX),
-    Parameter("c1", "N s/m", "front damper", 0.0, RATE_MAX, "non_negative"),
-    Parameter("c2", "N s/m", "rear damper", 0.0, RATE_MAX, "non_negative"),
+    Parameter("k1", "N/m", "front tyre stiffness", 10.0, 1e9, slider=(80e3, 500e3, 1e3)),
+    Parameter("k2", "N/m", "rear tyre stiffness", 10.0, 1e9, slider=(80e3, 500e3, 1e3)),
+    Parameter("k3", "N/m", "front spring", 1e-3, RATE_MAX, slider=SPRING_SLIDER),
+    Parameter("k4", "N/m", "rear spring", 1e-3, RATE_MAX, slider=SPRING_SLIDER),
+    Parameter("c1", "N s/m", "front damper", 0.0, RATE_MAX, "non_negative", DAMPER_SLIDER),
+    Parameter("c2", "N s/m", "rear damper", 0.0, RATE_MAX, "non_negative", DAMPER_SLIDER),
 )
 """The half-car's parameters: units, words and the ranges the command line accepts (from a
 small model car to a heavy truck axle; outside them the derived design bounds overflow)."""

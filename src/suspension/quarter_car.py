@@ -51,10 +51,14 @@ class QuarterCar(LinearModel):
     kt: float = 192_000.0
 
     parameter_table = (
-        Parameter("ms", "kg", "body mass of the corner", 1.0, 1e5),
+        Parameter(
+            "ms", "kg", "body mass of the corner", 1.0, 1e5, slider=(200.0, 500.0, 2.5), digits=1
+        ),
         Parameter("mu", "kg", "wheel (unsprung) mass", 0.1, 1e4),
-        Parameter("ks", "N/m", "suspension spring", 1e-3, 1e15),
-        Parameter("cs", "N s/m", "suspension damper", 0.0, 1e15, "non_negative"),
+        Parameter("ks", "N/m", "suspension spring", 1e-3, 1e15, slider=(10e3, 60e3, 1e3)),
+        Parameter(
+            "cs", "N s/m", "suspension damper", 0.0, 1e15, "non_negative", (200.0, 6e3, 100.0)
+        ),
         Parameter("kt", "N/m", "tyre stiffness", 10.0, 1e9),
     )
     coordinates = ("zs", "zu")

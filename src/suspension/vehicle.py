@@ -71,6 +71,12 @@ class Parameter:
         them the derived quantities (design bounds, responses) overflow or make no sense.
     sign : {"positive", "non_negative", "real"}
         The rule every value must obey (> 0, >= 0, finite), checked by the model itself.
+    slider : (float, float, float) or None
+        ``(low, high, step)`` of a panel's slider for it: the span a designer explores for
+        the documented vehicle (inside ``[low, high]``, the default value on its grid); None
+        for a parameter a panel does not offer unless told the span.
+    digits : int
+        Decimals a slider shows (0 for N/m, 1 for a wheel mass in kg).
     """
 
     name: str
@@ -79,12 +85,27 @@ class Parameter:
     low: float
     high: float
     sign: str = "positive"
+    slider: tuple[float, float, float] | None = None
+    digits: int = 0
 
     def __post_init__(self) -> None:
         if self.sign not in SIGNS:
             raise ValueError(f"sign of parameter {self.name!r} must be one of {SIGNS}")
         if not self.low < self.high:
             raise ValueError(f"parameter {self.name!r} needs low < high")
+        if self.slider is not None:
+            low, high, step = (float(x) for x in self.slider)
+            if not (self.low <= low < high <= self.high and step > 0.0):
+                raise ValueError(
+                    f"slider of parameter {self.name!r} must be (low, high, step) with "
+                    f"{self.low:g} <= low < high <= {self.high:g} and step > 0, got {self.slider}"
+                )
+            object.__setattr__(self, "slider", (low, high, step))
+
+    @property
+    def label(self) -> str:
+        """A slider's label: name, words and unit (``"k3 front spring (N/m)"``)."""
+        return f"{self.name} {self.text} ({self.unit})"
 
     def allows(self, value: float) -> bool:
         """True if ``value`` obeys :attr:`sign` (the model's own rule, not the range)."""
@@ -741,7 +762,10 @@ def affine_description(car, parameters) -> dict:
         ``input_offsets`` (m behind the front axle, one per input), ``parameters`` (names),
         ``values`` (the base design, SI units), ``M, C, K, F, S0, S1, S2, D`` (the base
         matrices) and ``dM, dC, ..., dD`` (for each parameter, the derivative of that matrix
-        with respect to it, in the parameter's unit).
+        with respect to it, in the parameter's unit). Where each input meets the road:
+        ``input_tracks`` (the road track of each input, 0 left, 1 right, see :data:`TRACKS`)
+        and ``input_positions``, the ``[track, offset]`` pair of each input (m behind the
+        front axle), so that a program meets a two-track road as the solvers do.
 
     Raises
     ------
@@ -779,6 +803,11 @@ def affine_description(car, parameters) -> dict:
         "inputs": list(base.inputs),
         "outputs": list(base.outputs),
         "input_offsets": [float(x) for x in base.input_offsets[0]],
+        "input_tracks": [int(track) for track in base.input_tracks],
+        "input_positions": [
+            [int(track), float(offset)]
+            for track, offset in zip(base.input_tracks, base.input_offsets[0])
+        ],
         "parameters": list(names),
         "values": values.tolist(),
     }

@@ -38,6 +38,8 @@ __all__ = [
     "Panel",
     "control",
     "choice",
+    "parameter_control",
+    "parameter_controls",
     "vehicle_data",
     "road_data",
     "periodic_road_data",
@@ -107,6 +109,43 @@ def control(name, label, low, high, step, value, unit="", digits=0) -> dict:
     }
 
 
+def parameter_control(car, name, span=None) -> dict:
+    """A slider for parameter ``name`` of ``car``, from the car's declaration.
+
+    Label, unit, decimals and the slider's span come from the model's
+    :class:`~suspension.vehicle.Parameter` (``car.parameter(name)``), the value from the car;
+    ``span`` ``(low, high, step)`` overrides the declared span (a chapter may offer less or
+    more), and must stay inside the range the parameter allows.
+    """
+    entry = car.parameter(name)
+    span = entry.slider if span is None else tuple(float(x) for x in span)
+    if span is None:
+        raise ValueError(
+            f"parameter {name!r} of {type(car).__name__} declares no slider span: give "
+            "span=(low, high, step)"
+        )
+    low, high, step = span
+    if not entry.low <= low < high <= entry.high:
+        raise ValueError(
+            f"control {name!r}: the span {low:g} to {high:g} {entry.unit} leaves the range "
+            f"{entry.low:g} to {entry.high:g} that {type(car).__name__} allows"
+        )
+    return control(
+        name, entry.label, low, high, step, getattr(car, name), unit=entry.unit, digits=entry.digits
+    )
+
+
+def parameter_controls(car, names=None, spans=None) -> list:
+    """Sliders for ``names`` (default the car's ``design_parameters``), see
+    :func:`parameter_control`; ``spans`` maps a name to its ``(low, high, step)``."""
+    spans = dict(spans or {})
+    names = list(car.design_parameters if names is None else names)
+    unknown = set(spans) - set(names)
+    if unknown:
+        raise ValueError(f"spans: {sorted(unknown)} are not among the sliders {names}")
+    return [parameter_control(car, name, spans.get(name)) for name in names]
+
+
 def choice(name, label, options, value) -> dict:
     """A drop-down list of ``options`` (strings)."""
     options = [str(option) for option in options]
@@ -163,14 +202,67 @@ def vehicle_data(car, parameters, ties=None) -> dict:
     return description
 
 
-def road_data(road) -> dict:
-    """A road's distinct wavenumbers (cycles/m) and complex amplitudes (m), as plain lists."""
-    wavenumbers, phasors = road.complex_amplitudes()
-    return {
+def road_data(road, spectra="realized") -> dict:
+    """A road's distinct wavenumbers (cycles/m) and complex amplitudes (m), as plain lists.
+
+    A road with two tracks (``road.track(0)``, ``road.track(1)``, e.g.
+    :class:`~suspension.road.TwoTrackRandomRoad`) also gives, on the union of the two tracks'
+    wavenumbers, each track's amplitudes ``c_t`` (``"tracks"``: ``[{re, im}, {re, im}]``; the
+    top-level ``re, im`` are the left track's, which a car with one track meets) and the
+    per-harmonic spectral matrix ``S_st`` (m^2, ``"spectra"``: ``{re, im}``, each ``[s][t]`` a
+    list over the harmonics), from which any program gets the mean square of an output by
+    Parseval as the solvers do (see :func:`suspension.frequency.rms_response`)::
+
+        Y_h = sum_t H_t c_t,   mean square = sum_h sum_s sum_t H_s S_st conj(H_t),
+
+    ``H_t`` the output's response to a unit harmonic on track ``t`` (the inputs of that track
+    with their delays). ``spectra="realized"`` (default) gives ``S_st = c_s conj(c_t) / 2``,
+    the road itself: the panels then reproduce ``rms_response`` exactly. ``"expected"`` gives
+    the mean over the random phases of the road model, ``S_ss = A^2 / 2`` and ``S_LR = gamma
+    A^2 / 2`` (``A`` the left track's amplitude, ``gamma = road.correlation()``): the mean
+    square ``sum_h A_h^2 / 2 (|H_L|^2 + |H_R|^2 + 2 gamma_h Re(H_L conj(H_R)))``. The model's
+    ``gamma`` per harmonic goes along as ``"coherence"`` when the road has one.
+    """
+    if spectra not in ("realized", "expected"):
+        raise ValueError(f"spectra must be 'realized' or 'expected', got {spectra!r}")
+    select = getattr(road, "track", None)
+    if not callable(select):
+        if spectra != "realized":
+            raise ValueError("spectra='expected' needs a road with two tracks")
+        wavenumbers, phasors = road.complex_amplitudes()
+        return {
+            "wavenumbers": wavenumbers.tolist(),
+            "re": phasors.real.tolist(),
+            "im": phasors.imag.tolist(),
+        }
+    harmonics = [select(track).complex_amplitudes() for track in (0, 1)]
+    wavenumbers = np.unique(np.concatenate([n for n, _ in harmonics]))
+    amplitudes = np.zeros((2, wavenumbers.size), dtype=complex)
+    for track, (n, phasors) in enumerate(harmonics):
+        amplitudes[track, np.searchsorted(wavenumbers, n)] = phasors
+    gamma = None
+    if callable(getattr(road, "correlation", None)):
+        left = road.track(0).wavenumbers
+        gamma = np.zeros(wavenumbers.size)
+        gamma[np.searchsorted(wavenumbers, left)] = road.correlation()
+    if spectra == "realized":
+        S = amplitudes[:, None, :] * np.conj(amplitudes[None, :, :]) / 2.0
+    else:
+        if gamma is None:
+            raise ValueError("spectra='expected' needs a road with a correlation() model")
+        power = np.abs(amplitudes[0]) ** 2 / 2.0
+        S = np.array([[power, gamma * power], [gamma * power, power]], dtype=complex)
+    out = {
         "wavenumbers": wavenumbers.tolist(),
-        "re": phasors.real.tolist(),
-        "im": phasors.imag.tolist(),
+        "re": amplitudes[0].real.tolist(),
+        "im": amplitudes[0].imag.tolist(),
+        "tracks": [{"re": a.real.tolist(), "im": a.imag.tolist()} for a in amplitudes],
+        "spectra": {"re": S.real.tolist(), "im": S.imag.tolist()},
+        "statistics": spectra,
     }
+    if gamma is not None:
+        out["coherence"] = gamma.tolist()
+    return out
 
 
 def periodic_road_data(road, period, samples, max_wavenumber) -> dict:

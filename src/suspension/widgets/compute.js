@@ -36,12 +36,12 @@ function roadOf(spec, view, design) {
   return { name, road, velocity, frequencies, omega: frequencies.map((f) => TWO_PI * f) };
 }
 
-function outputResponses(spec, matrices, velocity, frequencies, outputs) {
+function outputResponses(spec, matrices, velocity, frequencies, outputs, inputs = null) {
   const names = spec.vehicle.outputs;
   const bases = outputs.map((o) => o.base || o.name);
   const rows = bases.map((name) => names.indexOf(name));
   const response = frequencyResponse(matrices, spec.vehicle.input_offsets, velocity,
-    frequencies, rows);
+    frequencies, rows, inputs);
   outputs.forEach((o, r) => {
     if (!o.weighting) return;
     const gain = sectionsGain(spec.weightings[o.weighting], frequencies);
@@ -54,6 +54,48 @@ function outputResponses(spec, matrices, velocity, frequencies, outputs) {
     }
   });
   return response;
+}
+
+/**
+ * The road as the vehicle meets it: one part per road track its inputs run on (the vehicle's
+ * `input_tracks`), each with the inputs on that track and the track's amplitudes. A road with
+ * one track lies under every input; a car on one track of a two-track road meets that track.
+ */
+function trackParts(vehicle, road) {
+  const tracks = vehicle.input_tracks || vehicle.inputs.map(() => 0);
+  if (!road.tracks) return [{ track: 0, inputs: null, re: road.re, im: road.im }];
+  const used = [...new Set(tracks)].sort((a, b) => a - b);
+  return used.map((t) => ({
+    track: t,
+    inputs: used.length === 1 ? null : tracks.map((x) => x === t),
+    re: road.tracks[t].re,
+    im: road.tracks[t].im,
+  }));
+}
+
+/** Outputs' responses per track part, their steady-state RMS and (on request) histories. */
+function roadResponses(spec, view, design, matrices, withHistories) {
+  const { road, velocity, frequencies, omega } = roadOf(spec, view, design);
+  const parts = trackParts(spec.vehicle, road);
+  const responses = parts.map((part) =>
+    outputResponses(spec, matrices, velocity, frequencies, view.outputs, part.inputs));
+  let steady;
+  if (parts.length === 1) {
+    steady = responses[0].re.map((re, r) =>
+      parsevalRms(re, responses[0].im[r], parts[0].re, parts[0].im));
+  } else {
+    const pick = (table) => parts.map((s) => parts.map((t) => table[s.track][t.track]));
+    steady = spectralRms(responses, { re: pick(road.spectra.re), im: pick(road.spectra.im) });
+  }
+  if (!withHistories) return { steady, velocity };
+  const [t0, dt, count] = view.time;
+  let histories = null;
+  parts.forEach((part, k) => {
+    const h = synthesize(responses[k], part.re, part.im, omega, t0, dt, count);
+    if (histories === null) histories = h;
+    else histories.forEach((y, r) => { for (let i = 0; i < y.length; i++) y[i] += h[r][i]; });
+  });
+  return { steady, velocity, histories };
 }
 
 /** The road's height h(s) = Re sum a_i exp(j 2 pi n_i s) on the grid s0 + k ds (k < count). */
@@ -88,22 +130,18 @@ const COMPUTE = {
     return { magnitude: response.re.map((re, r) => re.map((x, h) => Math.hypot(x, response.im[r][h]))) };
   },
   history(spec, view, design, matrices) {
-    const { road, velocity, frequencies, omega } = roadOf(spec, view, design);
-    const response = outputResponses(spec, matrices, velocity, frequencies, view.outputs);
-    const [t0, dt, count] = view.time;
-    const histories = synthesize(response, road.re, road.im, omega, t0, dt, count);
+    const { steady, velocity, histories } = roadResponses(spec, view, design, matrices, true);
+    const [t0, dt] = view.time;
     const windowStart = Math.round((view.window - t0) / dt);
     return {
       histories,
       window: histories.map((y) => sampleRms(y, windowStart)),
-      steady: response.re.map((re, r) => parsevalRms(re, response.im[r], road.re, road.im)),
+      steady,
       velocity,
     };
   },
   rms(spec, view, design, matrices) {
-    const { road, velocity, frequencies } = roadOf(spec, view, design);
-    const response = outputResponses(spec, matrices, velocity, frequencies, view.outputs);
-    const steady = response.re.map((re, r) => parsevalRms(re, response.im[r], road.re, road.im));
+    const { steady } = roadResponses(spec, view, design, matrices, false);
     const comfort = view.comfort
       ? comfortBands(spec.comfort_scale, steady[view.outputs.findIndex((o) => o.name === view.comfort)])
       : null;

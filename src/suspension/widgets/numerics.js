@@ -107,9 +107,10 @@ export function solveComplex(Are, Aim, bre, bim, n) {
 /**
  * Complex response of the outputs `rows` (indices into the vehicle's outputs) to a unit road
  * height at the front tyre, at `frequencies` (Hz); input i is delayed by offsets[i] / velocity.
- * Returns {re: [Float64Array per row], im: [...]}.
+ * `inputs` (optional, one boolean per input) keeps only the inputs marked true: the response
+ * to a unit harmonic on one road track. Returns {re: [Float64Array per row], im: [...]}.
  */
-export function frequencyResponse(matrices, offsets, velocity, frequencies, rows) {
+export function frequencyResponse(matrices, offsets, velocity, frequencies, rows, inputs = null) {
   const { M, C, K, F, S0, S1, S2, D } = matrices;
   const n = M.length;
   const m = F[0].length;
@@ -127,8 +128,9 @@ export function frequencyResponse(matrices, offsets, velocity, frequencies, rows
     const w2 = w * w;
     for (let i = 0; i < m; i++) {
       const phase = offsets[i] === 0 ? 0 : (-w * offsets[i]) / velocity;
-      qr[i] = Math.cos(phase);
-      qi[i] = Math.sin(phase);
+      const on = inputs === null || inputs[i] ? 1 : 0;
+      qr[i] = on * Math.cos(phase);
+      qi[i] = on * Math.sin(phase);
     }
     for (let i = 0; i < n; i++) {
       for (let j = 0; j < n; j++) {
@@ -205,6 +207,41 @@ export function parsevalRms(yre, yim, are, aim) {
     sum += cr * cr + ci * ci;
   }
   return Math.sqrt(sum / 2);
+}
+
+/**
+ * Steady-state RMS by Parseval for inputs on several partially coherent tracks: per harmonic h
+ * the mean square sum_s sum_t H_s S_st conj(H_t), with `responses[t]` = {re, im} the outputs'
+ * responses to a unit harmonic on track t (rows as frequencyResponse gives them) and
+ * `spectra` = {re, im}, each [s][t][h], the tracks' spectral matrix per harmonic (m^2, as the
+ * road's description gives it). With one track and S = |a|^2 / 2 this is parsevalRms.
+ */
+export function spectralRms(responses, spectra) {
+  const T = responses.length;
+  const R = responses[0].re.length;
+  const out = new Float64Array(R);
+  for (let r = 0; r < R; r++) {
+    let sum = 0;
+    const H = responses[0].re[r].length;
+    for (let h = 0; h < H; h++) {
+      for (let s = 0; s < T; s++) {
+        const ar = responses[s].re[r][h];
+        const ai = responses[s].im[r][h];
+        for (let t = 0; t < T; t++) {
+          // Re(H_s S_st conj(H_t))
+          const br = responses[t].re[r][h];
+          const bi = -responses[t].im[r][h];
+          const sr = spectra.re[s][t][h];
+          const si = spectra.im[s][t][h];
+          const xr = ar * sr - ai * si;
+          const xi = ar * si + ai * sr;
+          sum += xr * br - xi * bi;
+        }
+      }
+    }
+    out[r] = Math.sqrt(Math.max(sum, 0));
+  }
+  return Array.from(out);
 }
 
 /**

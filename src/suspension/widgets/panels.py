@@ -15,6 +15,7 @@ from suspension.widgets import (
     choice,
     comfort_scale_data,
     control,
+    parameter_controls,
     periodic_road_data,
     road_data,
     vehicle_data,
@@ -26,6 +27,7 @@ __all__ = [
     "quarter_car_panel",
     "process_panel",
     "front_panel",
+    "full_car_panel",
     "lookup_panel",
     "lookup_view",
     "road_panel",
@@ -96,7 +98,7 @@ def _outputs(rows, scale=1.0, digits=3):
     ]
 
 
-def half_car_panel(car, frequencies, velocity, controls) -> Panel:
+def half_car_panel(car, frequencies, velocity, controls=None, spans=None) -> Panel:
     """Chapter 2: springs and dampers; natural frequencies and three frequency responses.
 
     Parameters
@@ -107,9 +109,15 @@ def half_car_panel(car, frequencies, velocity, controls) -> Panel:
         Frequencies of the response plots, Hz.
     velocity : float
         Speed, m/s (the rear tyre's delay is wheelbase / velocity).
-    controls : list of dict
-        Sliders from :func:`~suspension.widgets.control`, named after HalfCar parameters.
+    controls : list of dict, optional
+        Sliders from :func:`~suspension.widgets.control`, named after HalfCar parameters;
+        default one per design parameter of the car's declaration
+        (:func:`~suspension.widgets.parameter_controls`: label, unit, span and value).
+    spans : dict, optional
+        ``{name: (low, high, step)}`` overriding declared spans of the default sliders.
     """
+    if controls is None:
+        controls = parameter_controls(car, spans=spans)
     names = [c["name"] for c in controls]
     spec = {
         "title": f"Springs and dampers at {velocity:g} m/s (grey: the default car)",
@@ -151,7 +159,7 @@ def quarter_car_panel(
     frequencies,
     bump,
     velocity,
-    controls,
+    controls=None,
     duration=3.0,
     dt=0.002,
     period=200.0,
@@ -173,8 +181,9 @@ def quarter_car_panel(
         The bump (starting at x = 0).
     velocity : float
         Speed over the bump, m/s.
-    controls : list of dict
-        Sliders named after QuarterCar parameters.
+    controls : list of dict, optional
+        Sliders named after QuarterCar parameters; default ``ms, ks, cs`` from the car's
+        declaration (:func:`~suspension.widgets.parameter_controls`).
     duration, dt : float
         The time axis of the bump response, s.
     from_rest : bool
@@ -182,6 +191,8 @@ def quarter_car_panel(
         under the tyre, by the exact discretization of ``simulate(method="exact")`` at ``dt``
         (js/from_rest.js).
     """
+    if controls is None:
+        controls = parameter_controls(car, ("ms", "ks", "cs"))
     names = [c["name"] for c in controls]
     samples = int(round(period / 0.005))
     vehicle = _with_coordinates(vehicle_data(car, names))
@@ -403,9 +414,9 @@ def front_panel(car, road, X, F, default_F, duration=3.0, dt=0.0025, note=None) 
         The car the front was computed for (its ``k3, k4, c1, c2`` are replaced by the designs).
     road : RandomRoad
         The road of the run (its class and speed).
-    X, F : array_like, shapes (N, 4) and (N, 3)
-        Designs ``(k3, k4, c1, c2)`` and objectives (RMS body acceleration in m/s^2, RMS front
-        and rear travel in m).
+    X, F : array_like, shapes (N, P) and (N, 3)
+        Designs (a column per design parameter of the car, ``k3, k4, c1, c2``) and objectives
+        (RMS body acceleration in m/s^2, RMS front and rear travel in m).
     default_F : array_like, shape (3,)
         The default car's objectives (the black star).
     note : str, optional
@@ -414,7 +425,7 @@ def front_panel(car, road, X, F, default_F, duration=3.0, dt=0.0025, note=None) 
     X, F = np.asarray(X, float), np.asarray(F, float)
     order = np.argsort(F[:, 1], kind="stable")  # by front travel: the plot's x axis
     X, F = X[order], F[order]
-    names = ("k3", "k4", "c1", "c2")
+    names = tuple(car.design_parameters)
     outputs, weighted, history_outputs = _objective_outputs()
     velocity = float(road.velocity)
     controls = [
@@ -483,10 +494,8 @@ def front_panel(car, road, X, F, default_F, duration=3.0, dt=0.0025, note=None) 
                 "type": "design",
                 "label": "Chosen design",
                 "parameters": [
-                    {"name": "k3", "label": "k3", "unit": "N/m"},
-                    {"name": "k4", "label": "k4", "unit": "N/m"},
-                    {"name": "c1", "label": "c1", "unit": "N s/m"},
-                    {"name": "c2", "label": "c2", "unit": "N s/m"},
+                    {"name": name, "label": name, "unit": car.parameter(name).unit}
+                    for name in names
                 ],
             },
             {
@@ -508,6 +517,126 @@ def front_panel(car, road, X, F, default_F, duration=3.0, dt=0.0025, note=None) 
                 "window": 0.0,
                 "outputs": history_outputs,
                 "height": 170,
+            },
+        ],
+    }
+    return Panel(car, spec)
+
+
+FULL_CAR_RMS = (
+    ("body_acceleration", "bounce z̈s (m/s²)", 1.0, 3),
+    ("pitch_acceleration", "pitch θ̈ (rad/s²)", 1.0, 3),
+    ("roll_acceleration", "roll φ̈ (rad/s²)", 1.0, 3),
+)
+"""The full-car panel's RMS accelerations: (output, column label, scale, decimals)."""
+
+FULL_CAR_MODES = {
+    "zs": "bounce",
+    "theta": "pitch",
+    "phi": "roll",
+    "z1l": "front-left wheel hop",
+    "z1r": "front-right wheel hop",
+    "z2l": "rear-left wheel hop",
+    "z2r": "rear-right wheel hop",
+}
+"""Each mode named after the coordinate that carries most of its kinetic energy."""
+
+FULL_CAR_ROADS = (
+    ("isotropic", "isotropic (Dodds & Robson)"),
+    ("independent", "independent tracks"),
+    ("identical", "identical tracks"),
+)
+"""The coherence models a full-car panel offers (:data:`suspension.road.COHERENCES`)."""
+
+
+def full_car_panel(car, road, controls=None, duration=3.0, dt=0.0025) -> Panel:
+    """The full car on a two-track road: modes, RMS of bounce, pitch, roll and the four travels.
+
+    The road is ``road`` (a :class:`~suspension.road.TwoTrackRandomRoad`) for each coherence
+    model of :data:`FULL_CAR_ROADS`, exported with both tracks and their spectral matrix
+    (:func:`~suspension.widgets.road_data`); the browser meets the car's inputs with the
+    tracks its description names (``input_positions``) and takes the RMS by Parseval over the
+    two partially coherent tracks, as :func:`~suspension.frequency.rms_response` does.
+
+    Parameters
+    ----------
+    car : FullCar
+        The default car (grey); its design parameters are the sliders by default.
+    road : TwoTrackRandomRoad
+        The road (its class, seed, track width and speed); the panel's choice sets its
+        coherence.
+    controls : list of dict, optional
+        Sliders named after the car's parameters; default its declaration's
+        (:func:`~suspension.widgets.parameter_controls`). A ``coherence`` choice is added.
+    duration, dt : float
+        The time axis of the steady-state histories, s.
+    """
+    if controls is None:
+        controls = parameter_controls(car)
+    names = [c["name"] for c in controls]
+    labels = dict(FULL_CAR_ROADS)
+    coherence = choice("coherence", "the two tracks", list(labels), road.coherence)
+    velocity = float(road.velocity)
+    travels = [
+        {
+            "name": name,
+            "label": f"{name.removeprefix('travel_').replace('_', '-')} travel (mm)",
+            "title": name.replace("_", " "),
+            "scale": 1000.0,
+            "digits": 2,
+        }
+        for name in car.travel_outputs
+    ]
+    accelerations = [
+        {"name": name, "label": label, "title": name.replace("_", " "), "scale": s, "digits": d}
+        for name, label, s, d in FULL_CAR_RMS
+    ]
+    spec = {
+        "title": f"The full car on a class {road.roughness} road with two tracks at "
+        f"{velocity:g} m/s (grey: the default car)",
+        "controls": controls + [coherence],
+        "vehicle": vehicle_data(car, names),
+        "reference": {c["name"]: c["value"] for c in controls},
+        "roads": {name: road_data(road.replace(coherence=name)) for name in labels},
+        "views": [
+            {
+                "type": "modes",
+                "labels": list(FULL_CAR_MODES.values()),
+                "names": FULL_CAR_MODES,
+                "digits": [2, 2, 2, 1, 1, 1, 1],
+                "damping": {"digits": 2},
+            },
+            {
+                "type": "rms",
+                "road": {"control": "coherence"},
+                "velocity": velocity,
+                "outputs": accelerations + travels,
+                "caption": "RMS values (steady state, Parseval over the two tracks)",
+                "rows": [{"label": "steady state", "source": "steady"}],
+            },
+            {
+                "type": "history",
+                "road": {"control": "coherence"},
+                "velocity": velocity,
+                "time": [0.0, float(dt), int(round(duration / dt))],
+                "window": 0.0,
+                "outputs": [
+                    {
+                        "name": "roll",
+                        "title": "roll angle",
+                        "label": "mrad",
+                        "scale": 1000.0,
+                        "digits": 2,
+                    },
+                    {
+                        "name": "body_acceleration",
+                        "title": "bounce acceleration",
+                        "label": "m/s²",
+                        "scale": 1.0,
+                        "digits": 3,
+                    },
+                ],
+                "height": 160,
             },
         ],
     }
