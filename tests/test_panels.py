@@ -22,8 +22,8 @@ from conftest import CHROMIUM_ARGS, browser_or_skip, console_errors, notebook_in
 
 import suspension
 from suspension import comfort
-from suspension.objectives import WK_WEIGHTING
 from suspension.full_car import FullCar
+from suspension.objectives import WK_WEIGHTING
 from suspension.road import TwoTrackRandomRoad
 from suspension.widgets import Panel, control, panels
 
