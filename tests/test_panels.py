@@ -1328,3 +1328,52 @@ def test_the_panel_is_live_in_jupyterlab_and_shares_its_design(browser, jupyterl
         )
     ]
     assert not errors, errors
+
+
+def test_sliders_come_from_the_cars_declaration():
+    """The default sliders are the chapters' hand-written ones, now read from each model's
+    parameter table (label, unit, span, decimals) and the car's value; a span outside what the
+    model allows, or a parameter with no declared span, is refused with its name."""
+    from suspension.widgets import parameter_controls
+
+    half = suspension.HalfCar()
+    spring = dict(low=8_000.0, high=60_000.0, step=1_000.0, unit="N/m")
+    damper = dict(low=100.0, high=6_000.0, step=100.0, unit="N s/m")
+    chapter_2 = [  # Chapter 2's list before it read the declaration
+        control("k3", "k3 front spring (N/m)", value=half.k3, **spring),
+        control("k4", "k4 rear spring (N/m)", value=half.k4, **spring),
+        control("c1", "c1 front damper (N s/m)", value=half.c1, **damper),
+        control("c2", "c2 rear damper (N s/m)", value=half.c2, **damper),
+    ]
+    assert parameter_controls(half) == chapter_2
+    assert panels.half_car_panel(half, FREQUENCIES, 20.0).spec["controls"] == chapter_2
+    quarter = suspension.QuarterCar()
+    generated = parameter_controls(quarter, ("ms", "ks", "cs"))
+    assert [(c["min"], c["max"], c["step"], c["value"], c["unit"]) for c in generated] == [
+        (200.0, 500.0, 2.5, quarter.ms, "kg"),  # Chapter 1's spans
+        (10_000.0, 60_000.0, 1_000.0, quarter.ks, "N/m"),
+        (200.0, 6_000.0, 100.0, quarter.cs, "N s/m"),
+    ]
+    shifted = parameter_controls(half, spans={"k3": (6_000.0, 60_000.0, 1_000.0)})
+    assert shifted[0]["min"] == 6_000.0 and shifted[1] == chapter_2[1]
+    full = FullCar()
+    assert [c["name"] for c in parameter_controls(full)] == list(full.design_parameters)
+    with pytest.raises(ValueError, match="k3.*leaves the range"):
+        parameter_controls(half, spans={"k3": (-1.0, 60_000.0, 1_000.0)})
+    with pytest.raises(ValueError, match="'a' of HalfCar declares no slider span"):
+        parameter_controls(half, ("a",))
+    with pytest.raises(ValueError, match="spans"):
+        parameter_controls(half, spans={"ms": (400.0, 2_500.0, 10.0)})
+
+
+def test_the_description_places_each_input_on_a_track():
+    """affine_description gives each input's (track, offset): the full car's left tyres on
+    track 0, its right ones on track 1, the rear ones a + b behind."""
+    from suspension.vehicle import affine_description
+
+    full = FullCar()
+    description = affine_description(full, ("k3",))
+    wheelbase = full.a + full.b
+    assert description["input_positions"] == [[0, 0.0], [1, 0.0], [0, wheelbase], [1, wheelbase]]
+    assert description["input_tracks"] == [0, 1, 0, 1]
+    assert affine_description(CAR, ("k3",))["input_positions"] == [[0, 0.0], [0, 2.5]]
