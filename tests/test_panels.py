@@ -822,13 +822,42 @@ def check_front(root, design):
         assert text == f"{scale * value:.{digits}f}"
 
 
+FULL_CAR_NAMES = {"zs": "bounce", "theta": "pitch", "phi": "roll"} | {
+    f"z{axle}{side}": f"{'front' if axle == 1 else 'rear'} wheel hop"
+    for axle in (1, 2)
+    for side in "lr"
+}
+
+
+def check_full_car(root, design):
+    """Chapter 7's full car on its two-track road (class C, 20 m/s, seed 0): the modes and the
+    RMS table against the package, for the coherence model the panel shows."""
+    spec = root.evaluate("(root) => root.suspension.spec")
+    variant = FULL_CAR.replace(**{name: design[name] for name in spec["vehicle"]["parameters"]})
+    check_modes(root, variant, [2, 2, 2, 1, 1, 1, 1], FULL_CAR_NAMES)
+    road = TwoTrackRandomRoad(roughness="C", velocity=20.0, seed=0, coherence=design["coherence"])
+    rms = next(view for view in spec["views"] if view["type"] == "rms")
+    steady = suspension.rms_response(
+        variant, road, 20.0, outputs=[o["name"] for o in rms["outputs"]]
+    )
+    shown = displayed_numbers(root)
+    for o in rms["outputs"]:
+        got, text = shown[f"steady-{o['name']}"]
+        value = steady[o["name"]]
+        if value == 0.0:  # roll on identical tracks
+            assert abs(got) < 1e-12, (o["name"], got)
+        else:
+            assert math.isclose(got, value, rel_tol=RTOL), (o["name"], got, value)
+        assert text == f"{value * o['scale']:.{o['digits']}f}", (text, value)
+
+
 PANEL_CHECKS = {
     "01_quarter_car": [check_quarter_car],
     "02_half_car": [check_half_car],
     "03_random_road": [check_road],
     "05_ride_comfort": [check_process],
     "06_nsga2": [check_operators],
-    "07_optimizing": [check_front],
+    "07_optimizing": [check_front, check_full_car],
 }
 
 
@@ -879,7 +908,7 @@ def test_every_control_of_every_panel_updates_the_panel(book_html, browser, chap
                     f"{chapter}: moving {name} to {design[name]} left the panel unchanged"
                 )
                 check(root, design)
-        if chapter == "07_optimizing":
+        if chapter == "07_optimizing" and index == 0:
             click_on_the_front(page, root, check)
             rotate_and_pick_in_3d(page, root, check)
     context.close()

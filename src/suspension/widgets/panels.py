@@ -534,12 +534,13 @@ FULL_CAR_MODES = {
     "zs": "bounce",
     "theta": "pitch",
     "phi": "roll",
-    "z1l": "front-left wheel hop",
-    "z1r": "front-right wheel hop",
-    "z2l": "rear-left wheel hop",
-    "z2r": "rear-right wheel hop",
+    "z1l": "front wheel hop",
+    "z1r": "front wheel hop",
+    "z2l": "rear wheel hop",
+    "z2r": "rear wheel hop",
 }
-"""Each mode named after the coordinate that carries most of its kinetic energy."""
+"""Each mode named after the coordinate that carries most of its kinetic energy (the two
+wheels of an axle hop at nearly one frequency, in and out of phase: named by axle)."""
 
 FULL_CAR_ROADS = (
     ("isotropic", "isotropic (Dodds & Robson)"),
@@ -601,7 +602,7 @@ def full_car_panel(car, road, controls=None, duration=3.0, dt=0.0025) -> Panel:
         "views": [
             {
                 "type": "modes",
-                "labels": list(FULL_CAR_MODES.values()),
+                "labels": ["bounce", "roll", "pitch"] + ["wheel hop"] * 4,
                 "names": FULL_CAR_MODES,
                 "digits": [2, 2, 2, 1, 1, 1, 1],
                 "damping": {"digits": 2},
