@@ -55,7 +55,8 @@ class Parameter:
     """One parameter of a vehicle model, as generic code reads it.
 
     The command line builds its options, help texts, defaults and checks from these, the
-    optimization problem its variables, and a panel its sliders could: no code above the
+    optimization problem its variables, and a panel its sliders
+    (:func:`suspension.widgets.parameter_controls`: label, unit, span): no code above the
     vehicles needs to know a particular car.
 
     Attributes
