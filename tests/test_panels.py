@@ -834,7 +834,16 @@ def check_full_car(root, design):
     RMS table against the package, for the coherence model the panel shows."""
     spec = root.evaluate("(root) => root.suspension.spec")
     variant = FULL_CAR.replace(**{name: design[name] for name in spec["vehicle"]["parameters"]})
-    check_modes(root, variant, [2, 2, 2, 1, 1, 1, 1], FULL_CAR_NAMES)
+    check_modes(root, variant, [2, 2, 2, 1, 1, 1, 1])
+    # the body modes by name (the four wheel-hop modes are nearly degenerate, front with rear
+    # at stiff springs, so which of them the browser calls front is not a stable test)
+    shown = displayed_numbers(root)
+    readout = root.locator(".suspension-views .suspension-readout").first.inner_text()
+    labels = expected_mode_names(variant, FULL_CAR_NAMES)
+    assert sorted(labels[:3]) == ["bounce", "pitch", "roll"], labels
+    for i, label in enumerate(labels[:3]):
+        assert f"{label} {shown[f'mode-{i}'][1]} Hz" in readout, (label, readout)
+        assert f"{label} {shown[f'zeta-{i}'][1]}" in readout, (label, readout)
     road = TwoTrackRandomRoad(roughness="C", velocity=20.0, seed=0, coherence=design["coherence"])
     rms = next(view for view in spec["views"] if view["type"] == "rms")
     steady = suspension.rms_response(
