@@ -22,7 +22,9 @@ from conftest import CHROMIUM_ARGS, browser_or_skip, console_errors, notebook_in
 
 import suspension
 from suspension import comfort
+from suspension.full_car import FullCar
 from suspension.objectives import WK_WEIGHTING
+from suspension.road import TwoTrackRandomRoad
 from suspension.widgets import Panel, control, panels
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -44,6 +46,7 @@ EXPORTS = (
     "modeShapes",
     "modeNames",
     "modeDamping",
+    "spectralRms",
 )
 
 
@@ -370,6 +373,128 @@ def test_process_panel_matches_rms_response_and_steady_state(module_page, change
         after = t >= 1.0
         close(result["window"][r], np.sqrt(np.mean(histories[name][after] ** 2)))
     assert tuple(result["comfort"]) == comfort.comfort_class(steady["body_acceleration_wk"])
+
+
+FULL_CAR = FullCar()
+FULL_CAR_CASES = [
+    ({}, "isotropic"),
+    ({"k3": 20_000.0, "c2": 2_000.0}, "independent"),
+    ({"k4": 5_000.0, "c1": 100.0}, "isotropic"),
+    ({}, "identical"),
+]
+
+
+def full_car_road(coherence="isotropic"):
+    return TwoTrackRandomRoad(
+        length=100.0, roughness="C", seed=2017, velocity=20.0, coherence=coherence
+    )
+
+
+def full_car_spec():
+    return panels.full_car_panel(FULL_CAR, full_car_road()).spec
+
+
+def full_car_reference(spec, design):
+    """The package's RMS of the panel's outputs, and the steady-state histories synthesized
+    here from the package's per-input frequency response and each track's harmonics."""
+    parameters = {name: design[name] for name in spec["vehicle"]["parameters"]}
+    variant = FULL_CAR.replace(**parameters)
+    road = full_car_road(design["coherence"])
+    rms = next(view for view in spec["views"] if view["type"] == "rms")
+    history = next(view for view in spec["views"] if view["type"] == "history")
+    names = [o["name"] for o in rms["outputs"]]
+    steady = suspension.rms_response(variant, road, 20.0, outputs=names)
+    wavenumbers, left = road.track(0).complex_amplitudes()
+    _, right = road.track(1).complex_amplitudes()
+    f = wavenumbers * 20.0
+    H = variant.frequency_response_matrix(f)  # (F, p, m) per input alone
+    delays = np.array(variant.input_offsets) / 20.0
+    tracks = np.array([left, right])[list(FULL_CAR.input_tracks)]  # (m, F)
+    Q = tracks * np.exp(-2j * np.pi * f[None, :] * delays[:, None])
+    t0, dt, count = history["time"]
+    t = t0 + dt * np.arange(count)
+    histories = {}
+    for o in history["outputs"]:
+        Y = np.einsum("fm,mf->f", H[:, FULL_CAR.outputs.index(o["name"]), :], Q)
+        histories[o["name"]] = (Y * np.exp(2j * np.pi * f * t[:, None])).real.sum(axis=1)
+    return steady, histories
+
+
+@pytest.mark.parametrize(("changes", "coherence"), FULL_CAR_CASES)
+def test_full_car_panel_matches_rms_response_on_two_tracks(module_page, changes, coherence):
+    """Parseval over two partially coherent tracks in the browser, from the exported
+    description only (input positions, the tracks' harmonics and spectral matrix), against
+    the package's rms_response to 1e-9; the histories against a synthesis from first
+    principles; roll nil on identical tracks."""
+    spec = full_car_spec()
+    design = {c["name"]: c["value"] for c in spec["controls"]} | changes
+    design["coherence"] = coherence
+    result = run(
+        module_page,
+        """
+        const r = P.computePanel(spec, design);
+        const h = spec.views.findIndex(v => v.type === 'history');
+        const rms = spec.views.findIndex(v => v.type === 'rms');
+        return {h: r.views[h].histories.map(a => Array.from(a)), steady: r.views[rms].steady,
+                modes: r.views[0].frequencies};
+    """,
+        spec,
+        design,
+    )
+    steady, histories = full_car_reference(spec, design)
+    rms = next(view for view in spec["views"] if view["type"] == "rms")
+    names = [o["name"] for o in rms["outputs"]]
+    if coherence == "identical":
+        assert steady["roll_acceleration"] == 0.0
+        roll = result["steady"][names.index("roll_acceleration")]
+        assert roll <= 1e-12 * result["steady"][names.index("pitch_acceleration")], roll
+        others = [n for n in names if n != "roll_acceleration"]
+        close([result["steady"][names.index(n)] for n in others], [steady[n] for n in others])
+    else:
+        assert steady["roll_acceleration"] > 0.0
+        close(result["steady"], [steady[name] for name in names])
+    history = next(view for view in spec["views"] if view["type"] == "history")
+    for got, o in zip(result["h"], history["outputs"]):
+        want = histories[o["name"]]
+        if coherence == "identical" and o["name"] == "roll":  # rounding only: 1e-17 rad
+            assert np.abs(got).max() < 1e-12 and np.abs(want).max() < 1e-12
+            continue
+        assert np.allclose(got, want, rtol=0, atol=RTOL * np.abs(want).max()), o["name"]
+    variant = FULL_CAR.replace(**{name: design[name] for name in spec["vehicle"]["parameters"]})
+    close(result["modes"], variant.natural_frequencies())
+
+
+def test_spectral_rms_reads_the_expected_spectra(module_page):
+    """The same generic Parseval with the road model's mean spectra (gamma A^2 / 2 between the
+    tracks) gives the mean square sum A^2 / 2 (|H_L|^2 + |H_R|^2 + 2 gamma Re(H_L conj H_R)),
+    computed here from the package's per-input responses and scipy's Bessel function."""
+    import scipy.special
+
+    from suspension.widgets import road_data
+
+    road = full_car_road()
+    data = road_data(road, spectra="expected")
+    n = np.array(data["wavenumbers"])
+    x = 2 * np.pi * n * road.track_width
+    gamma = x * scipy.special.k1(x)
+    close(data["coherence"], gamma)
+    f = n * 20.0
+    H = FULL_CAR.frequency_response_matrix(f)
+    delays = np.array(FULL_CAR.input_offsets) / 20.0
+    phasors = np.exp(-2j * np.pi * f[:, None] * delays[None, :])  # (F, m)
+    rows = [FULL_CAR.outputs.index(name) for name in ("roll", "travel_front_left")]
+    parts = []
+    for track in (0, 1):
+        mask = np.array(FULL_CAR.input_tracks) == track
+        parts.append((H[:, rows, :] * (phasors * mask)[:, None, :]).sum(axis=2).T)  # (R, F)
+    A2 = np.array(data["re"]) ** 2 + np.array(data["im"]) ** 2
+    HL, HR = parts
+    expected = np.sqrt(
+        (A2 / 2 * (abs(HL) ** 2 + abs(HR) ** 2 + 2 * gamma * (HL * HR.conj()).real)).sum(axis=1)
+    )
+    responses = [{"re": P.real.tolist(), "im": P.imag.tolist()} for P in parts]
+    got = run(module_page, "return P.spectralRms(spec, design);", responses, data["spectra"])
+    close(got, expected)
 
 
 def test_weighting_sections_match_wk_transfer(module_page):
@@ -717,13 +842,51 @@ def check_front(root, design):
         assert text == f"{scale * value:.{digits}f}"
 
 
+FULL_CAR_NAMES = {"zs": "bounce", "theta": "pitch", "phi": "roll"} | {
+    f"z{axle}{side}": f"{'front' if axle == 1 else 'rear'} wheel hop"
+    for axle in (1, 2)
+    for side in "lr"
+}
+
+
+def check_full_car(root, design):
+    """Chapter 7's full car on its two-track road (class C, 20 m/s, seed 0): the modes and the
+    RMS table against the package, for the coherence model the panel shows."""
+    spec = root.evaluate("(root) => root.suspension.spec")
+    variant = FULL_CAR.replace(**{name: design[name] for name in spec["vehicle"]["parameters"]})
+    check_modes(root, variant, [2, 2, 2, 1, 1, 1, 1])
+    # the body modes by name (the four wheel-hop modes are nearly degenerate, front with rear
+    # at stiff springs, so which of them the browser calls front is not a stable test)
+    shown = displayed_numbers(root)
+    readout = root.locator(".suspension-views .suspension-readout").first.inner_text()
+    labels = expected_mode_names(variant, FULL_CAR_NAMES)
+    assert sorted(labels[:3]) == ["bounce", "pitch", "roll"], labels
+    for i, label in enumerate(labels[:3]):
+        assert f"{label} {shown[f'mode-{i}'][1]} Hz" in readout, (label, readout)
+        assert f"{label} {shown[f'zeta-{i}'][1]}" in readout, (label, readout)
+    road = TwoTrackRandomRoad(roughness="C", velocity=20.0, seed=0, coherence=design["coherence"])
+    rms = next(view for view in spec["views"] if view["type"] == "rms")
+    steady = suspension.rms_response(
+        variant, road, 20.0, outputs=[o["name"] for o in rms["outputs"]]
+    )
+    shown = displayed_numbers(root)
+    for o in rms["outputs"]:
+        got, text = shown[f"steady-{o['name']}"]
+        value = steady[o["name"]]
+        if value == 0.0:  # roll on identical tracks
+            assert abs(got) < 1e-12, (o["name"], got)
+        else:
+            assert math.isclose(got, value, rel_tol=RTOL), (o["name"], got, value)
+        assert text == f"{value * o['scale']:.{o['digits']}f}", (text, value)
+
+
 PANEL_CHECKS = {
     "01_quarter_car": [check_quarter_car],
     "02_half_car": [check_half_car],
     "03_random_road": [check_road],
     "05_ride_comfort": [check_process],
     "06_nsga2": [check_operators],
-    "07_optimizing": [check_front],
+    "07_optimizing": [check_front, check_full_car],
 }
 
 
@@ -774,7 +937,7 @@ def test_every_control_of_every_panel_updates_the_panel(book_html, browser, chap
                     f"{chapter}: moving {name} to {design[name]} left the panel unchanged"
                 )
                 check(root, design)
-        if chapter == "07_optimizing":
+        if chapter == "07_optimizing" and index == 0:
             click_on_the_front(page, root, check)
             rotate_and_pick_in_3d(page, root, check)
     context.close()
@@ -1223,3 +1386,52 @@ def test_the_panel_is_live_in_jupyterlab_and_shares_its_design(browser, jupyterl
         )
     ]
     assert not errors, errors
+
+
+def test_sliders_come_from_the_cars_declaration():
+    """The default sliders are the chapters' hand-written ones, now read from each model's
+    parameter table (label, unit, span, decimals) and the car's value; a span outside what the
+    model allows, or a parameter with no declared span, is refused with its name."""
+    from suspension.widgets import parameter_controls
+
+    half = suspension.HalfCar()
+    spring = dict(low=8_000.0, high=60_000.0, step=1_000.0, unit="N/m")
+    damper = dict(low=100.0, high=6_000.0, step=100.0, unit="N s/m")
+    chapter_2 = [  # Chapter 2's list before it read the declaration
+        control("k3", "k3 front spring (N/m)", value=half.k3, **spring),
+        control("k4", "k4 rear spring (N/m)", value=half.k4, **spring),
+        control("c1", "c1 front damper (N s/m)", value=half.c1, **damper),
+        control("c2", "c2 rear damper (N s/m)", value=half.c2, **damper),
+    ]
+    assert parameter_controls(half) == chapter_2
+    assert panels.half_car_panel(half, FREQUENCIES, 20.0).spec["controls"] == chapter_2
+    quarter = suspension.QuarterCar()
+    generated = parameter_controls(quarter, ("ms", "ks", "cs"))
+    assert [(c["min"], c["max"], c["step"], c["value"], c["unit"]) for c in generated] == [
+        (200.0, 500.0, 2.5, quarter.ms, "kg"),  # Chapter 1's spans
+        (10_000.0, 60_000.0, 1_000.0, quarter.ks, "N/m"),
+        (200.0, 6_000.0, 100.0, quarter.cs, "N s/m"),
+    ]
+    shifted = parameter_controls(half, spans={"k3": (6_000.0, 60_000.0, 1_000.0)})
+    assert shifted[0]["min"] == 6_000.0 and shifted[1] == chapter_2[1]
+    full = FullCar()
+    assert [c["name"] for c in parameter_controls(full)] == list(full.design_parameters)
+    with pytest.raises(ValueError, match="k3.*leaves the range"):
+        parameter_controls(half, spans={"k3": (-1.0, 60_000.0, 1_000.0)})
+    with pytest.raises(ValueError, match="'a' of HalfCar declares no slider span"):
+        parameter_controls(half, ("a",))
+    with pytest.raises(ValueError, match="spans"):
+        parameter_controls(half, spans={"ms": (400.0, 2_500.0, 10.0)})
+
+
+def test_the_description_places_each_input_on_a_track():
+    """affine_description gives each input's (track, offset): the full car's left tyres on
+    track 0, its right ones on track 1, the rear ones a + b behind."""
+    from suspension.vehicle import affine_description
+
+    full = FullCar()
+    description = affine_description(full, ("k3",))
+    wheelbase = full.a + full.b
+    assert description["input_positions"] == [[0, 0.0], [1, 0.0], [0, wheelbase], [1, wheelbase]]
+    assert description["input_tracks"] == [0, 1, 0, 1]
+    assert affine_description(CAR, ("k3",))["input_positions"] == [[0, 0.0], [0, 2.5]]
