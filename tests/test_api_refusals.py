@@ -8,8 +8,12 @@ from suspension.objectives import objective_matrix
 
 
 def test_designs_that_overflow_are_refused_naming_the_row():
-    with pytest.raises(ValueError, match="design row 0"):
+    """Refused by the frequency solver's finiteness check, which names the design."""
+    with pytest.raises(ValueError, match=r"the design HalfCar\(k3=1e\+300.*no finite"):
         objective_matrix([[1e300] * 4], HalfCar(), RandomRoad())
+    designs = [[18000, 22000, 1600, 1500], [1e300] * 4]
+    with pytest.raises(ValueError, match=r"design 1 of 2 \(HalfCar: k3=1e\+300.*no finite"):
+        objective_matrix(designs, HalfCar(), RandomRoad())
 
 
 @pytest.mark.parametrize(

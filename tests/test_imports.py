@@ -2,7 +2,8 @@
 
 Each check runs in a fresh interpreter and reads ``sys.modules`` there: the package and the
 frequency-domain evaluation need numpy and the models, not the modes' eigensolver
-(scipy.linalg), the digital filter design (scipy.signal), the time-domain integrators (scipy.integrate) or plotting (matplotlib).
+(scipy.linalg), the digital filter design (scipy.signal), the time-domain integrators
+(scipy.integrate) or plotting (matplotlib).
 """
 
 from __future__ import annotations
