@@ -83,7 +83,7 @@ def main() -> None:
     suite, output = make_test()
     print(f"(b) CI=true make test:                      {suite:7.1f} s")
     print(f"ratio (b) / (a): {suite / plain:.2f} (target <= 2.5)")
-    durations = re.search(r"=+ slowest 10 durations =+\n(.*?)\n\n", output, re.S)
+    durations = re.search(r"=+ slowest 10 durations =+\n(.*?)\n(?:\n|=)", output, re.S)
     if durations:
         print("slowest ten tests of (b):")
         print(durations.group(1))
