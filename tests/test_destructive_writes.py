@@ -175,6 +175,39 @@ def test_road_refuses_existing_files_without_force(tmp_path, capsys):
     assert plot.read_bytes() != b"my figure"
 
 
+def test_an_exclusive_write_never_replaces_a_file_that_appeared(tmp_path):
+    target = tmp_path / "road.csv"
+    target.write_text("another run's data\n")
+    with pytest.raises(FileExistsError):
+        files.write_atomically(target, "mine\n", exclusive=True)
+    assert target.read_text() == "another run's data\n"
+    assert sorted(path.name for path in tmp_path.iterdir()) == ["road.csv"]  # no temporary left
+    files.write_atomically(tmp_path / "new.csv", "mine\n", exclusive=True)
+    assert (tmp_path / "new.csv").read_text() == "mine\n"
+
+
+@pytest.mark.parametrize("created", ["--data", "--plot"])
+def test_road_leaves_a_file_another_run_created_meanwhile(tmp_path, monkeypatch, capsys, created):
+    """Two `road` runs at once on the same names: both pass the existence check, then the one
+    that finishes second must not replace the first one's file."""
+    plot, data = tmp_path / "road.png", tmp_path / "road.csv"
+    appearing = data if created == "--data" else plot
+    profiles = cli._track_profiles
+
+    def meanwhile(road):
+        appearing.write_bytes(b"the other run's file")  # after the check, before the writes
+        return profiles(road)
+
+    monkeypatch.setattr(cli, "_track_profiles", meanwhile)
+    with pytest.raises(SystemExit) as stop:
+        cli.main(["road", "--plot", str(plot), "--data", str(data)])
+    assert stop.value.code == 2
+    error = capsys.readouterr().err
+    assert f"{created} {str(appearing)!r} was created by another process" in error
+    assert error.count("\n") == 1
+    assert appearing.read_bytes() == b"the other run's file"
+
+
 @pytest.mark.parametrize("name", [".", "", "/"])
 def test_an_output_without_a_file_name_is_one_clear_line(tmp_path, monkeypatch, name, capsys):
     monkeypatch.chdir(tmp_path)

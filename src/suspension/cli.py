@@ -1065,8 +1065,17 @@ def _road_command(arguments) -> int:
         ) from None
     finally:
         plt.close(fig)
-    files.write_atomically(arguments.data, "\n".join(lines) + "\n", name="--data")
-    files.write_atomically(arguments.plot, figure.getvalue(), name="--plot")
+    for option, path, data in (
+        ("--data", arguments.data, "\n".join(lines) + "\n"),
+        ("--plot", arguments.plot, figure.getvalue()),
+    ):
+        try:
+            files.write_atomically(path, data, name=option, exclusive=not arguments.force)
+        except FileExistsError:  # created by another process since the check above
+            raise UserError(
+                f"{option} {str(path)!r} was created by another process while this one ran; "
+                "it is left as it is (choose another name, or overwrite it with --force)"
+            ) from None
     if len(tracks) > 1:
         left, right = (1000 * value for value in rms)
         summary = f"two tracks, RMS height left {left:.3f} mm, right {right:.3f} mm"

@@ -179,7 +179,12 @@ _CLEANED: set[Path] = set()  # folders this process has already cleaned
 
 
 def write_atomically(
-    path: Path | str, data: str | bytes, *, name: str = "output", sync_folder: bool = True
+    path: Path | str,
+    data: str | bytes,
+    *,
+    name: str = "output",
+    sync_folder: bool = True,
+    exclusive: bool = False,
 ) -> Path:
     """Write ``data`` to ``path`` so that a reader sees the old file or the new one, never half.
 
@@ -190,7 +195,9 @@ def write_atomically(
     writing. Stale temporary files of killed runs in that folder are removed first (once per
     process and folder). With ``sync_folder`` the folder is flushed too, so that the rename
     itself survives a power cut (a file rewritten often, such as a checkpoint, may skip it: an
-    older version then survives instead).
+    older version then survives instead). With ``exclusive`` the finished temporary file is
+    hard-linked to the target instead, which fails if the target exists by then: a file that
+    another process created after the caller checked is never replaced (``FileExistsError``).
 
     Returns
     -------
@@ -213,7 +220,11 @@ def write_atomically(
             stream.flush()
             os.fchmod(stream.fileno(), mode)
             os.fsync(stream.fileno())
-        os.replace(temporary, target)
+        if exclusive:
+            os.link(temporary, target)  # atomic, and never over an existing file
+            temporary.unlink()
+        else:
+            os.replace(temporary, target)
     except BaseException:
         temporary.unlink(missing_ok=True)
         raise
