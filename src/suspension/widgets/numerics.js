@@ -287,69 +287,9 @@ export function sampleRms(y, start = 0) {
   return Math.sqrt(sum / (y.length - start));
 }
 
-/** Eigenvalues of the symmetric matrix A (array of rows), ascending, by cyclic Jacobi. */
-export function symmetricEigenvalues(A) {
-  const n = A.length;
-  const a = A.map((row) => row.slice());
-  for (let sweep = 0; sweep < 100; sweep++) {
-    let off = 0;
-    let diagonal = 0;
-    for (let i = 0; i < n; i++) {
-      diagonal += a[i][i] * a[i][i];
-      for (let j = i + 1; j < n; j++) off += a[i][j] * a[i][j];
-    }
-    if (off <= 1e-32 * diagonal) break;
-    for (let p = 0; p < n; p++) {
-      for (let q = p + 1; q < n; q++) {
-        if (a[p][q] === 0) continue;
-        const theta = (a[q][q] - a[p][p]) / (2 * a[p][q]);
-        const t = Math.sign(theta || 1) / (Math.abs(theta) + Math.sqrt(theta * theta + 1));
-        const c = 1 / Math.sqrt(t * t + 1);
-        const s = t * c;
-        for (let k = 0; k < n; k++) {
-          const akp = a[k][p];
-          const akq = a[k][q];
-          a[k][p] = c * akp - s * akq;
-          a[k][q] = s * akp + c * akq;
-        }
-        for (let k = 0; k < n; k++) {
-          const apk = a[p][k];
-          const aqk = a[q][k];
-          a[p][k] = c * apk - s * aqk;
-          a[q][k] = s * apk + c * aqk;
-        }
-      }
-    }
-  }
-  return a.map((row, i) => row[i]).sort((x, y) => x - y);
-}
-
 /** Undamped natural frequencies (Hz) of K v = w^2 M v, M symmetric positive definite. */
 export function naturalFrequencies(M, K) {
-  const n = M.length;
-  const L = M.map((row) => row.map(() => 0)); // Cholesky factor, M = L L^T
-  for (let i = 0; i < n; i++) {
-    for (let j = 0; j <= i; j++) {
-      let s = M[i][j];
-      for (let k = 0; k < j; k++) s -= L[i][k] * L[j][k];
-      L[i][j] = i === j ? Math.sqrt(s) : s / L[j][j];
-    }
-  }
-  const solveLower = (b) => {
-    const x = b.slice();
-    for (let i = 0; i < n; i++) {
-      for (let k = 0; k < i; k++) x[i] -= L[i][k] * x[k];
-      x[i] /= L[i][i];
-    }
-    return x;
-  };
-  // A = L^-1 K L^-T: columns of L^-1 K, then the same from the right (A is symmetric).
-  const X = K.map((row) => row.slice());
-  const columns = [];
-  for (let j = 0; j < n; j++) columns.push(solveLower(X.map((row) => row[j])));
-  const B = Array.from({ length: n }, (_, i) => columns.map((column) => column[i])); // L^-1 K
-  const A = B.map((row) => solveLower(row)); // rows of (L^-1 (L^-1 K)^T)^T = L^-1 K L^-T
-  return symmetricEigenvalues(A).map((lambda) => Math.sqrt(Math.max(lambda, 0)) / TWO_PI);
+  return modeShapes(M, K).frequencies;
 }
 
 /**
