@@ -297,13 +297,57 @@ def module_browser():
 
 
 @contextlib.contextmanager
-def notebook_in_jupyterlab(folder: Path, name: str, cells: list[str], token: str, **environment):
-    """A JupyterLab server on localhost serving ``folder``, with the notebook ``name`` of the
-    code ``cells``; yields the notebook's URL and stops the server afterwards."""
+def jupyterlab_server(folder: Path, token: str, environment: dict):
+    """A JupyterLab server on a free localhost port serving ``folder``, run with the
+    ``environment`` variables; yields its URL (``http://127.0.0.1:PORT``) once it answers and
+    stops it afterwards."""
     import socket
     import time
     import urllib.request
 
+    with socket.socket() as probe:
+        probe.bind(("127.0.0.1", 0))
+        port = probe.getsockname()[1]
+    server = subprocess.Popen(
+        [
+            str(Path(sys.executable).with_name("jupyter-lab")),
+            "--no-browser",
+            "--allow-root",
+            f"--port={port}",
+            "--ServerApp.ip=127.0.0.1",
+            f"--ServerApp.token={token}",
+            f"--notebook-dir={folder}",
+        ],
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
+        env=environment,
+    )
+    url = f"http://127.0.0.1:{port}"
+    try:
+        for _ in range(240):
+            try:
+                urllib.request.urlopen(f"{url}/api/status?token={token}", timeout=1)
+                break
+            except OSError:
+                if server.poll() is not None:
+                    pytest.fail("JupyterLab exited at start")
+                time.sleep(0.5)
+        else:
+            pytest.fail("JupyterLab did not start")
+        yield url
+    finally:
+        server.terminate()
+        try:
+            server.wait(timeout=30)
+        except subprocess.TimeoutExpired:
+            server.kill()
+            server.wait(timeout=10)
+
+
+@contextlib.contextmanager
+def notebook_in_jupyterlab(folder: Path, name: str, cells: list[str], token: str, **environment):
+    """A JupyterLab server on localhost serving ``folder``, with the notebook ``name`` of the
+    code ``cells``; yields the notebook's URL and stops the server afterwards."""
     import nbformat
 
     notebook = nbformat.v4.new_notebook()
@@ -314,40 +358,10 @@ def notebook_in_jupyterlab(folder: Path, name: str, cells: list[str], token: str
     }
     notebook.cells = [nbformat.v4.new_code_cell(source) for source in cells]
     nbformat.write(notebook, folder / name)
-    with socket.socket() as probe:
-        probe.bind(("127.0.0.1", 0))
-        port = probe.getsockname()[1]
-    lab = Path(sys.executable).with_name("jupyter-lab")
     variables = dict(
         os.environ,
         PATH=f"{Path(sys.executable).parent}{os.pathsep}{os.environ['PATH']}",
         **environment,
     )
-    server = subprocess.Popen(
-        [
-            str(lab),
-            "--no-browser",
-            "--allow-root",
-            f"--port={port}",
-            "--ServerApp.ip=127.0.0.1",
-            f"--ServerApp.token={token}",
-            f"--notebook-dir={folder}",
-        ],
-        stdout=subprocess.DEVNULL,
-        stderr=subprocess.DEVNULL,
-        env=variables,
-    )
-    url = f"http://127.0.0.1:{port}"
-    try:
-        for _ in range(120):
-            try:
-                urllib.request.urlopen(f"{url}/api/status?token={token}", timeout=1)
-                break
-            except OSError:
-                time.sleep(0.5)
-        else:
-            pytest.fail("JupyterLab did not start")
+    with jupyterlab_server(folder, token, variables) as url:
         yield f"{url}/lab/tree/{name}?token={token}"
-    finally:
-        server.terminate()
-        server.wait(timeout=30)

@@ -12,16 +12,14 @@ import json
 import os
 import re
 import shutil
-import socket
 import subprocess
 import sys
-import time
 import urllib.request
 from pathlib import Path
 
 import nbformat
 import pytest
-from conftest import CHROMIUM_ARGS, browser_or_skip
+from conftest import CHROMIUM_ARGS, browser_or_skip, jupyterlab_server
 
 from suspension.exercises import SOURCE_HIDDEN_TAGS
 
@@ -30,12 +28,6 @@ CHAPTERS = sorted(path.stem for path in (ROOT / "book").glob("*.ipynb"))
 TOKEN = "suspension-lab-test"
 RAW_MYST = re.compile(r":class:|:label:|```\{|:::\{|\{[\w:-]+\}`")
 BIN = Path(sys.executable).parent
-
-
-def free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
 
 
 def environment(home: Path) -> dict[str, str]:
@@ -59,41 +51,8 @@ def lab(tmp_path_factory):
     for name in ("book", "solutions", "exercises"):
         shutil.copytree(ROOT / name, folder / name, ignore=ignore)
     env = environment(home)
-    port = free_port()
-    server = subprocess.Popen(
-        [
-            str(BIN / "jupyter-lab"),
-            "--no-browser",
-            "--allow-root",
-            f"--port={port}",
-            "--ServerApp.ip=127.0.0.1",
-            f"--ServerApp.token={TOKEN}",
-            f"--notebook-dir={folder}",
-        ],
-        stdout=subprocess.DEVNULL,
-        stderr=subprocess.DEVNULL,
-        env=env,
-    )
-    url = f"http://127.0.0.1:{port}"
-    try:
-        for _ in range(240):
-            try:
-                urllib.request.urlopen(f"{url}/api/status?token={TOKEN}", timeout=1)
-                break
-            except OSError:
-                if server.poll() is not None:
-                    pytest.fail("JupyterLab exited at start")
-                time.sleep(0.5)
-        else:
-            pytest.fail("JupyterLab did not start")
+    with jupyterlab_server(folder, TOKEN, env) as url:
         yield url, env
-    finally:
-        server.terminate()
-        try:
-            server.wait(timeout=30)
-        except subprocess.TimeoutExpired:
-            server.kill()
-            server.wait(timeout=10)
 
 
 def api(lab, path: str, method: str = "GET"):
